@@ -1,0 +1,62 @@
+# Eye-feature detector and tracker parameters: thesis Appendix A defaults (section 3.4).
+# Units are in the key names. Each section is read by the stage it names; a malformed or
+# out-of-range value is reported with this file's name, the line and the field.
+
+roi:
+  rough_px: [120, 80]        # A.1 rough ROI (w, h) around the eye / last pupil
+  fine_px: [120, 120]        # A.1 fine ROI (w, h) for Starburst + RANSAC
+  # Glint ROI: 100x50 in Appendix A, 100x80 in section 3.4.3. We use the text's 100x80
+  # because with 3 LEDs below the camera the glints spread further than 50 px vertically.
+  glint_px: [100, 80]
+
+gradient:                    # A.2.1, Timm & Barth gradient pupil centre (eq 3.2-3.10)
+  scale: 0.25                # sub-sampling factor a (eq 3.10)
+  step_count: 10             # number of exponential step sizes (eq 3.8)
+  min_step_log10: 0.001      # smallest step 10^0.001 px
+  max_step_log10: 0.5        # largest step 10^0.5 px
+  gradient_threshold_sigma: -0.3   # thres_g = mu_g + k sigma_g, k = -0.3 (eq 3.9)
+  convergence_px: 1.0        # stop when the centre moves less than this
+  max_iterations: 50
+
+starburst:                   # A.2.2 (section 3.4.2 step 3)
+  ray_count: 140
+  max_ray_length_px: 100     # used when no previous pupil is known
+  ray_length_factor: 1.5     # x previous major axis (see Appendix A vs text; issue 3 uses axis)
+  candidates_per_ray: 2
+  drop_top_fraction: 0.10    # drop feature points in the top/bottom 10 % (eyelids)
+  drop_bottom_fraction: 0.10
+  open_kernel_px: 3          # morphological open before the Gaussian
+  gaussian_sigma_px: 1.5
+  canny_low: 20
+  canny_high: 40
+  glint_threshold_sigma: 1.5 # thres_glint = mu + 1.5 sigma (eq 3.11)
+  glint_threshold_clamp: [200, 250]  # eq 3.11
+
+ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
+  iterations: 200
+  early_stop_inlier_fraction: 0.90
+  inlier_error_px: 3.0
+  max_center_jump_px: 30     # early rejection: centre within this of the last pupil
+  min_axis_px: 10            # early rejection: plausible size
+  max_area_fraction_of_roi: 0.5
+  intensity_refinement: false  # the optional intensity-based inlier refinement (fig 3.20)
+  seed: 1
+
+baseline:                    # the initial threshold algorithm (3.4.1)
+  dark_fraction: 0.05        # fraction of pixels set to black by the histogram threshold
+  min_area_px: 50
+
+glint:                       # A.3 (section 3.4.3)
+  gaussian_sigma_px: 1.0
+  threshold_sigma: 1.5       # thres_glint = mu + 1.5 sigma (eq 3.17)
+  threshold_clamp: [150, 250]  # eq 3.17 (eq 3.11 says 200-250 for the Starburst mask)
+  min_area_px2: 0            # A.3: 0 < area < 60 (the text says 5..100; Appendix A wins)
+  max_area_px2: 60
+  sort_angle_deg: 45         # eq 3.20, 3.23
+  sort_distance_fraction: 0.70  # eq 3.19, 3.22: of the template distance
+  frame_match_px: 6          # step 2b: match to the previous frame within this distance
+
+tracker:
+  lost_frames_before_cascade: 5   # re-run the Haar cascade after this many lost frames
+  cascade: haarcascade_eye.xml     # from opencv-data
+  blink_min_confidence: 0.2
