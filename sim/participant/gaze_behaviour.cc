@@ -303,16 +303,17 @@ class GazeSimulator {
   }
 
   // Eye rotation centre of eye e (head frame offset from nominal) for the current head state.
+  // The headrest limits the head's translation (seating + slip); the IPD offset and the
+  // head yaw are applied on top of it.
   Eigen::Vector3d EyeOffset(int e) const {
     const Eigen::Vector3d nominal = viewer_.NominalEyeInConsole(kSides[e]);
-    const Eigen::Vector3d eye_console =
-        Eigen::AngleAxisd(head_yaw_deg_ * kDegToRad, Eigen::Vector3d::UnitY()) *
-            (nominal + static_offset_[e]) +
-        head_slip_mm_;
-    Eigen::Vector3d offset = eye_console - nominal;
     const Eigen::Vector3d& lim = viewer_.headrest().slip_limit_mm;
-    for (int k = 0; k < 3; ++k) offset[k] = std::clamp(offset[k], -lim[k], lim[k]);
-    return offset;
+    Eigen::Vector3d head = p_.seating_offset_mm + head_slip_mm_;
+    for (int k = 0; k < 3; ++k) head[k] = std::clamp(head[k], -lim[k], lim[k]);
+    const Eigen::Vector3d eye_in_head = nominal + static_offset_[e] - p_.seating_offset_mm;
+    const Eigen::Vector3d eye_console =
+        Eigen::AngleAxisd(head_yaw_deg_ * kDegToRad, Eigen::Vector3d::UnitY()) * eye_in_head + head;
+    return eye_console - nominal;
   }
 
   // Visual-axis angles of eye e at time t from saccades, microsaccade jumps and the blink dip

@@ -240,20 +240,30 @@ TEST(GazeBehaviour, LookAwaysLeaveTheScreenAndComeBack) {
 TEST(GazeBehaviour, HeadSlipStaysInTheHeadrest) {
   const StereoViewer v = Viewer();
   Participant p = Population().Sample(12, 0);
+  p.interpupillary_distance_mm = 73.0;  // eyes 5 mm outwards: not limited by the headrest
+  p.seating_offset_mm = Eigen::Vector3d(1, -1, 3);
   p.behaviour.head_slip.sd_mm = Eigen::Vector3d(3, 3, 5);  // pushes against the limits
   GazeSimOptions opt;
   opt.end_s = 120;
   const auto frames = SimulateGaze(v, p, {}, opt, 4);
   const Eigen::Vector3d lim = v.headrest().slip_limit_mm;
-  double sum_dz = 0;
+  double sum_dz = 0, sum_dx = 0;
+  Eigen::Vector3d max_head = Eigen::Vector3d::Zero();
   for (const GazeFrame& f : frames) {
-    for (EyeSide side : {EyeSide::kLeft, EyeSide::kRight})
-      for (int k = 0; k < 3; ++k)
-        ASSERT_LE(std::abs(f.eye(side).head_offset_mm[k]), lim[k] + 1e-12);
+    // The head (mean of the two eyes' offsets; IPD and yaw cancel) stays in the rest.
+    const Eigen::Vector3d head = 0.5 * (f.left.head_offset_mm + f.right.head_offset_mm);
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_LE(std::abs(head[k]), lim[k] + 1e-9) << k;
+      max_head[k] = std::max(max_head[k], std::abs(head[k]));
+    }
     sum_dz += std::abs(f.left.head_offset_mm.z() - f.right.head_offset_mm.z());
+    sum_dx += f.right.head_offset_mm.x() - f.left.head_offset_mm.x();
   }
+  EXPECT_GT(max_head.z(), 0.9 * lim.z());  // the limit is reached, so the clamp is exercised
   // Head yaw moves one eye forward and the other back.
   EXPECT_GT(sum_dz / frames.size(), 0.05);
+  // The eyes sit (73 - 63) mm further apart than the headrest's nominal positions.
+  EXPECT_NEAR(sum_dx / frames.size(), 10.0, 0.05);
 }
 
 TEST(GazeBehaviour, BadScheduleIsRejected) {
