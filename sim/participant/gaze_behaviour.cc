@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -20,11 +21,15 @@ constexpr double kMinMicrosaccadeDeg = 0.01;  // floor so every microsaccade has
 constexpr double kVelocityStepS = 5e-4;       // central difference for gaze velocity
 constexpr EyeSide kSides[2] = {EyeSide::kLeft, EyeSide::kRight};
 
+using PxPair = std::array<Eigen::Vector2d, 2>;  // (left screen, right screen)
+
+PxPair Both(const Eigen::Vector2d& px) { return {px, px}; }
+
 enum class SaccadeKind { kPrimary, kCorrective, kLookAwayOut, kLookAwayBack };
 
 struct PlannedSaccade {
   double onset_s = 0;
-  Eigen::Vector2d from_px, to_px;
+  PxPair from_px, to_px;
   SaccadeKind kind = SaccadeKind::kPrimary;
   std::optional<SaccadeProfile> profile[2];  // per eye (left, right); empty if amplitude ~ 0
   double end_s = 0;                          // latest end over both eyes
@@ -73,7 +78,8 @@ Eigen::Vector3d Slerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 void ValidateSchedule(const std::vector<TargetInterval>& schedule) {
   for (size_t i = 0; i < schedule.size(); ++i) {
     const TargetInterval& t = schedule[i];
-    if (!std::isfinite(t.t_start_s) || !std::isfinite(t.t_end_s) || !t.target_px.allFinite())
+    if (!std::isfinite(t.t_start_s) || !std::isfinite(t.t_end_s) || !t.target_px.allFinite() ||
+        (t.right_target_px && !t.right_target_px->allFinite()))
       throw std::invalid_argument(fmt::format("schedule entry {}: non-finite value", i));
     if (!(t.t_end_s > t.t_start_s))
       throw std::invalid_argument(fmt::format(
@@ -125,13 +131,13 @@ class GazeSimulator {
   double AmplitudeDeg(int e, const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
     return viewer_.AngleBetweenScreenPxDeg(kSides[e], a, b, static_offset_[e]);
   }
-  double MeanAmplitudeDeg(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-    return 0.5 * (AmplitudeDeg(0, a, b) + AmplitudeDeg(1, a, b));
+  double MeanAmplitudeDeg(const PxPair& a, const PxPair& b) const {
+    return 0.5 * (AmplitudeDeg(0, a[0], b[0]) + AmplitudeDeg(1, a[1], b[1]));
   }
 
   // ---- planning ---------------------------------------------------------------------------
   // Adds a saccade to `to_px` at `onset` (if it is long enough to matter) and returns its end.
-  double AddSaccade(double onset, const Eigen::Vector2d& to_px, SaccadeKind kind) {
+  double AddSaccade(double onset, const PxPair& to_px, SaccadeKind kind) {
     PlannedSaccade s;
     s.onset_s = onset;
     s.from_px = current_px_;
@@ -140,7 +146,7 @@ class GazeSimulator {
     s.end_s = onset;
     bool any = false;
     for (int e = 0; e < 2; ++e) {
-      const double a = AmplitudeDeg(e, s.from_px, s.to_px);
+      const double a = AmplitudeDeg(e, s.from_px[e], s.to_px[e]);
       if (a < kMinSaccadeDeg) continue;
       s.profile[e].emplace(b_.saccade.main_sequence, a);
       s.end_s = std::max(s.end_s, onset + s.profile[e]->duration_s());
@@ -155,27 +161,29 @@ class GazeSimulator {
     return s.end_s;
   }
 
-  // Landing point of a saccade from current_px_ aimed at `aim_px`.
-  Eigen::Vector2d Landing(const Eigen::Vector2d& aim_px, double gain_mean, SeededRandom& rng) {
-    const Eigen::Vector2d v = aim_px - current_px_;
+  // Landing points of a saccade from current_px_ aimed at `aim_px`: the same (conjugate)
+  // error for both eyes, from the gain along and the scatter across the mean displacement.
+  PxPair Landing(const PxPair& aim_px, double gain_mean, SeededRandom& rng) {
+    const Eigen::Vector2d v = 0.5 * ((aim_px[0] - current_px_[0]) + (aim_px[1] - current_px_[1]));
     const double len = v.norm();
     if (len < 1e-9) return aim_px;
     const Eigen::Vector2d u = v / len;
     const Eigen::Vector2d n(-u.y(), u.x());
     const double gain = rng.Normal(gain_mean, b_.saccade.gain_sd);
     const double perp = rng.Normal(0.0, b_.saccade.landing_scatter_fraction * len);
-    return current_px_ + gain * len * u + perp * n;
+    const Eigen::Vector2d error = (gain - 1.0) * len * u + perp * n;
+    return {aim_px[0] + error, aim_px[1] + error};
   }
 
   // Saccade towards `aim_px` no sooner than `earliest`, plus a correction if it lands far off;
   // nothing is started at or after `deadline`.
-  void SaccadeTo(double earliest, const Eigen::Vector2d& aim_px, double deadline, bool back,
+  void SaccadeTo(double earliest, const PxPair& aim_px, double deadline, bool back,
                  SeededRandom& rng) {
     const double onset = std::max(earliest, busy_until_ + b_.saccade.min_intersaccadic_s);
     if (onset >= deadline) return;
     if (MeanAmplitudeDeg(current_px_, aim_px) < b_.saccade.corrective_threshold_deg && !back)
       return;  // already close enough; fixational eye movements take over
-    const Eigen::Vector2d land = Landing(aim_px, b_.saccade.gain_mean, rng);
+    const PxPair land = Landing(aim_px, b_.saccade.gain_mean, rng);
     AddSaccade(onset, land, back ? SaccadeKind::kLookAwayBack : SaccadeKind::kPrimary);
     if (MeanAmplitudeDeg(land, aim_px) > b_.saccade.corrective_threshold_deg) {
       const double onset2 = std::max(busy_until_ + b_.saccade.corrective_latency_s,
@@ -206,7 +214,7 @@ class GazeSimulator {
   void PlanSaccades() {
     SeededRandom rng(MixSeed(seed_, 1));
     const SaccadeBehaviour& sb = b_.saccade;
-    current_px_ = initial_px_;
+    current_px_ = Both(initial_px_);
     busy_until_ = -1e9;
     for (const TargetInterval& t : schedule_) {
       // Draw everything for this target up front so the random stream does not depend on
@@ -216,12 +224,13 @@ class GazeSimulator {
       const bool look_away = rng.Bernoulli(b_.look_away.probability_per_target);
       const double dwell = rng.Uniform(b_.look_away.duration_min_s, b_.look_away.duration_max_s);
       const double when = rng.Uniform();
-      const Eigen::Vector2d away = OffScreenPoint(rng);
+      const PxPair away = Both(OffScreenPoint(rng));
       const double away_latency = rng.TruncatedNormal(sb.latency_mean_s, sb.latency_sd_s,
                                                       sb.latency_min_s, sb.latency_max_s);
       SeededRandom landing_rng(rng.NextU64());
 
-      SaccadeTo(t.t_start_s + latency, t.target_px, t.t_end_s, false, landing_rng);
+      const PxPair aim = {t.PxOn(EyeSide::kLeft), t.PxOn(EyeSide::kRight)};
+      SaccadeTo(t.t_start_s + latency, aim, t.t_end_s, false, landing_rng);
       if (!look_away) continue;
       // Room for: out saccade, dwell, return saccade (+ latency), before the target ends.
       const double out_d = b_.saccade.main_sequence.DurationS(MeanAmplitudeDeg(current_px_, away));
@@ -230,7 +239,7 @@ class GazeSimulator {
       if (last <= first) continue;
       const double onset = first + when * (last - first);
       AddSaccade(onset, away, SaccadeKind::kLookAwayOut);
-      SaccadeTo(busy_until_ + dwell, t.target_px, t.t_end_s, true, landing_rng);
+      SaccadeTo(busy_until_ + dwell, aim, t.t_end_s, true, landing_rng);
     }
   }
 
@@ -326,9 +335,9 @@ class GazeSimulator {
       dir = viewer_.ScreenPxToHead(side, initial_px_) - offset;
     } else {
       const PlannedSaccade& s = saccades_[i];
-      const Eigen::Vector3d to = viewer_.ScreenPxToHead(side, s.to_px) - offset;
+      const Eigen::Vector3d to = viewer_.ScreenPxToHead(side, s.to_px[e]) - offset;
       if (s.profile[e] && t < s.onset_s + s.profile[e]->duration_s()) {
-        const Eigen::Vector3d from = viewer_.ScreenPxToHead(side, s.from_px) - offset;
+        const Eigen::Vector3d from = viewer_.ScreenPxToHead(side, s.from_px[e]) - offset;
         dir = Slerp(from, to, s.profile[e]->Fraction(t - s.onset_s));
       } else {
         dir = to;
@@ -401,7 +410,6 @@ class GazeSimulator {
     size_t target = 0;
     Eigen::Vector2d prev_drift[2] = {drift_[0], drift_[1]};
     const double tremor = b_.fixation.tremor_rms_deg;
-    const ViewerScreen& screen = viewer_.screen(EyeSide::kLeft);
 
     for (int k = 0; k < n_frames; ++k) {
       const double t = options_.start_s + k * dt;
@@ -445,16 +453,19 @@ class GazeSimulator {
       if (target < schedule_.size() && schedule_[target].t_start_s <= t) {
         f.target_index = static_cast<int>(target);
         f.target_px = schedule_[target].target_px;
+        f.target_px_right = schedule_[target].right_target_px;
       }
       // Label.
       const int si = SaccadeIndexAt(t);
       const bool in_saccade = si >= 0 && t < saccades_[si].end_s;
-      const Eigen::Vector2d goal = si >= 0 ? saccades_[si].to_px : initial_px_;
+      const PxPair goal = si >= 0 ? saccades_[si].to_px : Both(initial_px_);
+      const bool off_screen = !viewer_.screen(EyeSide::kLeft).Contains(goal[0]) ||
+                              !viewer_.screen(EyeSide::kRight).Contains(goal[1]);
       if (closure > 0)
         f.label = GazeLabel::kBlink;
       else if (in_saccade)
         f.label = GazeLabel::kSaccade;
-      else if (!screen.Contains(goal))
+      else if (off_screen)
         f.label = GazeLabel::kLookAway;
       else
         f.label = GazeLabel::kFixating;
@@ -476,7 +487,7 @@ class GazeSimulator {
   std::vector<PlannedSaccade> saccades_;
   std::vector<Blink> blinks_;
   std::vector<double> microsaccade_onsets_;
-  Eigen::Vector2d current_px_;
+  PxPair current_px_;
   double busy_until_ = 0;
 
   // running state

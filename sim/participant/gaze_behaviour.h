@@ -38,11 +38,23 @@
 
 namespace purkinje::sim {
 
-/// One entry of a protocol: `target_px` is shown on both screens during [t_start_s, t_end_s).
+/// One entry of a protocol: `target_px` is shown on both screens during [t_start_s, t_end_s),
+/// or on the left screen only when `right_target_px` gives the right screen's point (a
+/// stereo target with disparity: each eye then looks at its own screen's point).
 struct TargetInterval {
+  TargetInterval() = default;
+  TargetInterval(double start_s, double end_s, const Eigen::Vector2d& px,
+                 std::optional<Eigen::Vector2d> right_px = std::nullopt)
+      : t_start_s(start_s), t_end_s(end_s), target_px(px), right_target_px(right_px) {}
+
   double t_start_s = 0;
   double t_end_s = 0;
   Eigen::Vector2d target_px = Eigen::Vector2d::Zero();
+  std::optional<Eigen::Vector2d> right_target_px;
+
+  Eigen::Vector2d PxOn(EyeSide side) const {
+    return side == EyeSide::kRight && right_target_px ? *right_target_px : target_px;
+  }
 };
 
 enum class GazeLabel { kFixating, kSaccade, kBlink, kLookAway };
@@ -58,8 +70,9 @@ struct GazeFrame {
   /// during look-aways); nullopt if it does not reach the plane.
   std::optional<Eigen::Vector2d> gaze_px_left;
   std::optional<Eigen::Vector2d> gaze_px_right;
-  int target_index = -1;  // schedule entry shown at time_s, -1 if none
-  std::optional<Eigen::Vector2d> target_px;
+  int target_index = -1;                           // schedule entry shown at time_s, -1 if none
+  std::optional<Eigen::Vector2d> target_px;        // on the left (and by default both) screen
+  std::optional<Eigen::Vector2d> target_px_right;  // set when the right screen's point differs
   /// Priority blink > saccade > look-away > fixating. Microsaccades count as fixation;
   /// "blink" covers the whole lid movement (EyeState::blink > 0).
   GazeLabel label = GazeLabel::kFixating;
@@ -67,6 +80,10 @@ struct GazeFrame {
   const EyeState& eye(EyeSide side) const { return side == EyeSide::kLeft ? left : right; }
   const std::optional<Eigen::Vector2d>& gaze_px(EyeSide side) const {
     return side == EyeSide::kLeft ? gaze_px_left : gaze_px_right;
+  }
+  /// The target on `side`'s screen (nullopt when none is shown).
+  std::optional<Eigen::Vector2d> TargetPx(EyeSide side) const {
+    return side == EyeSide::kRight && target_px_right ? target_px_right : target_px;
   }
 };
 

@@ -134,6 +134,32 @@ TEST(GazeBehaviour, QuietEyeLandsExactlyOnTheTarget) {
   }
 }
 
+TEST(GazeBehaviour, EachEyeLooksAtItsOwnScreensPointOfAStereoTarget) {
+  const StereoViewer v = Viewer();
+  const Participant p = QuietParticipant();
+  // Same pixel on both screens (fuses at the viewing distance), then crossed disparity: the
+  // right screen's point 20 px to the left, which fuses nearer, so the eyes converge more.
+  const std::vector<TargetInterval> schedule = {{0.0, 1.0, {400, 200}},
+                                                {1.0, 2.0, {400, 200}, Eigen::Vector2d(380, 200)}};
+  const auto frames = SimulateGaze(v, p, schedule, {}, 3);
+  ASSERT_EQ(frames.size(), 200u);
+  const GazeFrame& flat = frames[90];
+  const GazeFrame& near = frames[190];
+  ASSERT_EQ(flat.label, GazeLabel::kFixating);
+  ASSERT_EQ(near.label, GazeLabel::kFixating);
+  for (const GazeFrame* f : {&flat, &near})
+    for (EyeSide side : {EyeSide::kLeft, EyeSide::kRight})
+      EXPECT_LT((*f->gaze_px(side) - *f->TargetPx(side)).norm(), 1e-6);
+  EXPECT_EQ(*near.TargetPx(EyeSide::kRight), Eigen::Vector2d(380, 200));
+  const double vergence_flat = flat.left.gaze_yaw_deg - flat.right.gaze_yaw_deg;
+  const double vergence_near = near.left.gaze_yaw_deg - near.right.gaze_yaw_deg;
+  // 20 px is 8.9 mm on the screen: about 1.1 deg more convergence at 457 mm.
+  EXPECT_NEAR(
+      vergence_near - vergence_flat,
+      v.AngleBetweenScreenPxDeg(EyeSide::kRight, {400, 200}, {380, 200}, near.right.head_offset_mm),
+      0.02);
+}
+
 TEST(GazeBehaviour, SampledParticipantsFixateTheTargetWithinFixationNoise) {
   const StereoViewer v = Viewer();
   const PopulationModel pop = Population();

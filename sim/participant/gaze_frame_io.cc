@@ -25,7 +25,8 @@ nlohmann::json EyeJson(const EyeState& s, const std::optional<Eigen::Vector2d>& 
 }  // namespace
 
 std::string GazeFramesCsv(const std::vector<GazeFrame>& frames) {
-  std::string out = "frame,t_s,label,target_index,target_x_px,target_y_px";
+  std::string out =
+      "frame,t_s,label,target_index,target_x_px,target_y_px,right_target_x_px,right_target_y_px";
   for (const char* eye : {"left", "right"})
     for (const char* col :
          {"yaw_deg", "pitch_deg", "pupil_diameter_mm", "blink", "head_x_mm", "head_y_mm",
@@ -33,8 +34,10 @@ std::string GazeFramesCsv(const std::vector<GazeFrame>& frames) {
       out += fmt::format(",{}_{}", eye, col);
   out += '\n';
   for (const GazeFrame& f : frames) {
-    out += fmt::format("{},{:.6f},{},{},{},{}", f.index, f.time_s, ToString(f.label),
-                       f.target_index, Opt(f.target_px, 0), Opt(f.target_px, 1));
+    const auto right_target = f.TargetPx(EyeSide::kRight);
+    out += fmt::format("{},{:.6f},{},{},{},{},{},{}", f.index, f.time_s, ToString(f.label),
+                       f.target_index, Opt(f.target_px, 0), Opt(f.target_px, 1),
+                       Opt(right_target, 0), Opt(right_target, 1));
     for (EyeSide side : {EyeSide::kLeft, EyeSide::kRight}) {
       const EyeState& s = f.eye(side);
       out += fmt::format(",{:.6f},{:.6f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{:.3f},{},{}",
@@ -65,8 +68,11 @@ nlohmann::json GazeFrameToJson(const GazeFrame& f) {
                       {"target_index", f.target_index},
                       {"left", EyeJson(f.left, f.gaze_px_left)},
                       {"right", EyeJson(f.right, f.gaze_px_right)}};
-  j["target_px"] =
-      f.target_px ? nlohmann::json{f.target_px->x(), f.target_px->y()} : nlohmann::json(nullptr);
+  auto px = [](const std::optional<Eigen::Vector2d>& v) {
+    return v ? nlohmann::json{v->x(), v->y()} : nlohmann::json(nullptr);
+  };
+  j["target_px"] = px(f.target_px);
+  j["target_px_right"] = px(f.TargetPx(EyeSide::kRight));
   return j;
 }
 

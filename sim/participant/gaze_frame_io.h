@@ -10,7 +10,8 @@
 namespace purkinje::sim {
 
 /// Every field of every frame, one row per frame. Columns: frame, t_s, label, target_index,
-/// target_x_px, target_y_px, then per eye (prefix left_/right_): yaw_deg, pitch_deg,
+/// target_x_px, target_y_px (left screen), right_target_x_px, right_target_y_px (equal to the
+/// left unless the target has disparity), then per eye (prefix left_/right_): yaw_deg, pitch_deg,
 /// pupil_diameter_mm, blink, head_x_mm, head_y_mm, head_z_mm, velocity_yaw_deg_s,
 /// velocity_pitch_deg_s, gaze_x_px, gaze_y_px. Missing values (no target, axis misses the
 /// screen plane) are empty cells.

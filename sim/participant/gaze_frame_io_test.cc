@@ -41,11 +41,13 @@ std::vector<GazeFrame> TwoFrames() {
 TEST(GazeFrameIo, CsvHasOneRowPerFrameAndEmptyCellsForMissingValues) {
   const auto lines = Lines(GazeFramesCsv(TwoFrames()));
   ASSERT_EQ(lines.size(), 3u);
-  EXPECT_EQ(Cells(lines[0]), 6u + 2 * 11);
+  EXPECT_EQ(Cells(lines[0]), 8u + 2 * 11);
   EXPECT_EQ(Cells(lines[1]), Cells(lines[0]));
   EXPECT_EQ(Cells(lines[2]), Cells(lines[0]));
-  EXPECT_EQ(lines[1].rfind("0,0.000000,saccade,0,101.0000,201.0000,3.250000,", 0), 0u) << lines[1];
-  EXPECT_EQ(lines[2].rfind("1,0.010000,blink,-1,,,", 0), 0u) << lines[2];
+  EXPECT_EQ(lines[1].rfind("0,0.000000,saccade,0,101.0000,201.0000,101.0000,201.0000,3.250000,", 0),
+            0u)
+      << lines[1];
+  EXPECT_EQ(lines[2].rfind("1,0.010000,blink,-1,,,,,", 0), 0u) << lines[2];
   EXPECT_NE(lines[1].find(",0.1000,0.2000,0.3000,"), std::string::npos);
 }
 
@@ -62,6 +64,7 @@ TEST(GazeFrameIo, RendererTrajectoryAndJson) {
   EXPECT_TRUE(j["right"]["gaze_px"].is_null());
   EXPECT_DOUBLE_EQ(j["right"]["head_offset_mm"][2].get<double>(), 0.3);
   EXPECT_TRUE(GazeFrameToJson(frames[1])["target_px"].is_null());
+  EXPECT_DOUBLE_EQ(j["target_px_right"][0].get<double>(), 101.0);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -30,8 +31,10 @@ std::vector<std::string> SplitCells(const std::string& line) {
 
 std::vector<TargetInterval> ParseTargetScheduleCsv(const std::string& text,
                                                    const std::string& source) {
-  static const std::array<std::string, 4> kColumns = {"t_start_s", "t_end_s", "x_px", "y_px"};
-  std::array<int, 4> index{-1, -1, -1, -1};
+  // The last two (the right screen's point of a stereo target) are optional, as a pair.
+  static const std::array<std::string, 6> kColumns = {"t_start_s", "t_end_s",    "x_px",
+                                                      "y_px",      "right_x_px", "right_y_px"};
+  std::array<int, 6> index{-1, -1, -1, -1, -1, -1};
   size_t width = 0;
   bool have_header = false;
   std::vector<TargetInterval> out;
@@ -53,10 +56,13 @@ std::vector<TargetInterval> ParseTargetScheduleCsv(const std::string& text,
                           source, line_no, cells[c]));
         index[k] = static_cast<int>(c);
       }
-      for (size_t k = 0; k < kColumns.size(); ++k)
+      for (size_t k = 0; k < 4; ++k)
         if (index[k] < 0)
           throw std::invalid_argument(
               fmt::format("{}:{}: header lacks column '{}'", source, line_no, kColumns[k]));
+      if ((index[4] < 0) != (index[5] < 0))
+        throw std::invalid_argument(fmt::format(
+            "{}:{}: right_x_px and right_y_px must be given together", source, line_no));
       width = cells.size();
       have_header = true;
       continue;
@@ -64,8 +70,9 @@ std::vector<TargetInterval> ParseTargetScheduleCsv(const std::string& text,
     if (cells.size() != width)
       throw std::invalid_argument(
           fmt::format("{}:{}: expected {} values, got {}", source, line_no, width, cells.size()));
-    std::array<double, 4> v{};
+    std::array<double, 6> v{};
     for (size_t k = 0; k < kColumns.size(); ++k) {
+      if (index[k] < 0) continue;
       const std::string& cell = cells[index[k]];
       size_t used = 0;
       try {
@@ -77,7 +84,8 @@ std::vector<TargetInterval> ParseTargetScheduleCsv(const std::string& text,
         throw std::invalid_argument(fmt::format("{}:{}: column '{}': expected a number, got '{}'",
                                                 source, line_no, kColumns[k], cell));
     }
-    TargetInterval t{v[0], v[1], {v[2], v[3]}};
+    TargetInterval t(v[0], v[1], {v[2], v[3]});
+    if (index[4] >= 0) t.right_target_px = Eigen::Vector2d(v[4], v[5]);
     if (!(t.t_end_s > t.t_start_s))
       throw std::invalid_argument(
           fmt::format("{}:{}: t_end_s {} is not after t_start_s {}", source, line_no, v[1], v[0]));
@@ -92,10 +100,19 @@ std::vector<TargetInterval> ParseTargetScheduleCsv(const std::string& text,
 }
 
 std::string TargetScheduleCsv(const std::vector<TargetInterval>& schedule) {
-  std::string out = "t_start_s,t_end_s,x_px,y_px\n";
-  for (const TargetInterval& t : schedule)
-    out += fmt::format("{:.6f},{:.6f},{:.4f},{:.4f}\n", t.t_start_s, t.t_end_s, t.target_px.x(),
+  const bool stereo = std::any_of(schedule.begin(), schedule.end(),
+                                  [](const TargetInterval& t) { return t.right_target_px; });
+  std::string out = stereo ? "t_start_s,t_end_s,x_px,y_px,right_x_px,right_y_px\n"
+                           : "t_start_s,t_end_s,x_px,y_px\n";
+  for (const TargetInterval& t : schedule) {
+    out += fmt::format("{:.6f},{:.6f},{:.4f},{:.4f}", t.t_start_s, t.t_end_s, t.target_px.x(),
                        t.target_px.y());
+    if (stereo) {
+      const Eigen::Vector2d r = t.PxOn(EyeSide::kRight);
+      out += fmt::format(",{:.4f},{:.4f}", r.x(), r.y());
+    }
+    out += '\n';
+  }
   return out;
 }
 

@@ -11,8 +11,9 @@
 
 namespace purkinje::sim {
 
-/// CSV with the header `t_start_s,t_end_s,x_px,y_px` (any column order; '#' comments and blank
-/// lines skipped). Throws std::invalid_argument "source:line: ..." for a missing or unknown
+/// CSV with the header `t_start_s,t_end_s,x_px,y_px[,right_x_px,right_y_px]` (any column order;
+/// '#' comments and blank lines skipped; the optional pair is the right screen's point of a
+/// stereo target). Throws std::invalid_argument "source:line: ..." for a missing or unknown
 /// column, a non-number, or an entry that SimulateGaze would reject (t_end <= t_start,
 /// overlap with the previous entry).
 std::vector<TargetInterval> ParseTargetScheduleCsv(const std::string& text,

@@ -46,6 +46,19 @@ TEST(TargetSchedule, ColumnOrderAndCommentsAreFree) {
   EXPECT_DOUBLE_EQ(s[0].t_end_s, 2.5);
 }
 
+TEST(TargetSchedule, StereoTargetsRoundTrip) {
+  std::vector<TargetInterval> s = {{0, 1, {100, 200}},
+                                   {1, 2, {300, 200}, Eigen::Vector2d(290, 200)}};
+  const auto back = ParseTargetScheduleCsv(TargetScheduleCsv(s), "stereo.csv");
+  ASSERT_EQ(back.size(), 2u);
+  ASSERT_TRUE(back[0].right_target_px.has_value());  // written for every row once any has one
+  EXPECT_EQ(*back[0].right_target_px, Eigen::Vector2d(100, 200));
+  EXPECT_EQ(back[1].PxOn(EyeSide::kRight), Eigen::Vector2d(290, 200));
+  EXPECT_EQ(back[1].PxOn(EyeSide::kLeft), Eigen::Vector2d(300, 200));
+  EXPECT_NE(ErrorOf("t_start_s,t_end_s,x_px,y_px,right_x_px\n").find("together"),
+            std::string::npos);
+}
+
 TEST(TargetSchedule, ErrorsNameLineAndColumn) {
   const std::string h = "t_start_s,t_end_s,x_px,y_px\n";
   EXPECT_NE(ErrorOf("t_start_s,t_end_s,x_px\n").find("lacks column 'y_px'"), std::string::npos);
