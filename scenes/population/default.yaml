@@ -4,7 +4,7 @@
 # Each parameter is either a number (same for everyone), {mean, sd, min, max} (normal,
 # truncated to [min, max]) or {min, max} (uniform). `eye_sd` adds an independent per-eye
 # deviation around the participant's value (the two eyes of one person are alike).
-# Sources: ../../../shared/spec/reference.md ("ref"), thesis sections as cited.
+# Sources: the specification's reference.md ("ref": literature numbers), thesis sections as cited.
 name: default
 
 anatomy:
