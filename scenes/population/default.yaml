@@ -10,7 +10,10 @@ name: default
 anatomy:
   cornea_radius_mm: {mean: 7.8, sd: 0.25, min: 7.0, max: 8.7, eye_sd: 0.04}   # ref: 7.7-7.8
   cornea_asphericity_q: {mean: -0.26, sd: 0.15, min: -0.7, max: 0.2}          # ref: Navarro -0.26
-  cornea_refractive_index: 1.3375                                             # ref: keratometric
+  # Single effective index at the 850-890 nm LED wavelength: the keratometric 1.3375 is a
+  # visible-light value and the aqueous drops by about 0.006 at 850 nm (ref), as in
+  # scenes/subjects/default.yaml.
+  cornea_refractive_index: 1.3315
   cornea_center_to_rotation_mm: {mean: 5.0, sd: 0.4, min: 4.3, max: 5.6}      # ref D: 4.3-5.6
   pupil_center_to_cornea_center_mm: {mean: 4.3, sd: 0.12, min: 4.0, max: 4.6} # ref K: 4.2-4.5
   eyeball_radius_mm: {mean: 12.0, sd: 0.35, min: 11.0, max: 13.0}             # ref: about 12

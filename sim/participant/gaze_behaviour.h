@@ -60,7 +60,10 @@ struct TargetInterval {
 enum class GazeLabel { kFixating, kSaccade, kBlink, kLookAway };
 const char* ToString(GazeLabel label);
 
-/// Ground truth for one camera frame.
+/// Ground truth for one camera frame. EyeState::gaze_velocity_deg_s holds the (yaw, pitch)
+/// rates in deg/s at time_s: saccades, microsaccades and the blink dip differentiated over
+/// +-0.5 ms, plus the drift's mean rate over the last frame interval; the per-frame tremor is
+/// not included (it has no meaningful rate at the frame rate).
 struct GazeFrame {
   int index = 0;
   double time_s = 0;
