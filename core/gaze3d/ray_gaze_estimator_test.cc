@@ -1,0 +1,60 @@
+#include "core/gaze3d/ray_gaze_estimator.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <random>
+
+#include "core/gaze3d/gaze3d_test_scene.h"
+
+namespace purkinje {
+namespace {
+
+// Screen POG of an eye whose gaze is off by an affine distortion of the true image point.
+Eigen::Vector2d Distorted(const Eigen::Matrix<double, 2, 3>& A, const Eigen::Vector2d& u) {
+  return A * u.homogeneous();
+}
+
+TEST(RayGazeEstimator, RemovesKnownPerEyeAffineBiasExactly) {
+  const StereoRig rig = testing::DefaultEndoscope();
+  Eigen::Matrix<double, 2, 3> bl, br;
+  bl << 1.04, 0.02, -18.0, -0.01, 0.97, 9.0;
+  br << 0.98, -0.03, 12.0, 0.02, 1.03, -14.0;
+  std::vector<StereoPog> pogs;
+  std::vector<Eigen::Vector3d> tools;
+  for (const auto& p : testing::CalibrationBoard()) {
+    pogs.push_back({Distorted(bl, *rig.ProjectLeft(p)), Distorted(br, *rig.ProjectRight(p))});
+    tools.push_back(p);
+  }
+  std::string why;
+  const auto est = RayGazeEstimator::Calibrate(rig, pogs, tools, Gaze3dConfig{}, &why);
+  ASSERT_TRUE(est) << why;
+  for (const auto& p : testing::TestBoard()) {
+    const StereoPog pog{Distorted(bl, *rig.ProjectLeft(p)), Distorted(br, *rig.ProjectRight(p))};
+    const StereoPog c = est->Correct(pog);
+    EXPECT_LT((c.left_px - *rig.ProjectLeft(p)).norm(), 1e-6);
+    EXPECT_LT((c.right_px - *rig.ProjectRight(p)).norm(), 1e-6);
+    const auto e = est->Estimate(pog);
+    ASSERT_TRUE(e);
+    // Exact data: the residual covariance sits at its (0.1 px)^2 floor, so the depth prior
+    // (sd >= 5 mm) can pull the point by only a few micrometres.
+    EXPECT_LT((e->p_endoscope_mm - p).norm(), 0.01) << p.transpose();
+  }
+}
+
+TEST(RayGazeEstimator, RefusesCollinearPogsForTheAffineCorrection) {
+  const StereoRig rig = testing::DefaultEndoscope();
+  std::vector<StereoPog> pogs;
+  std::vector<Eigen::Vector3d> tools;
+  for (int i = 0; i < 9; ++i) {
+    const Eigen::Vector3d p(i - 4.0, 0.0, 80.0);
+    pogs.push_back({{100.0 + i, 200.0}, {60.0 + i, 200.0}});
+    tools.push_back(p);
+  }
+  std::string why;
+  EXPECT_FALSE(RayGazeEstimator::Calibrate(rig, pogs, tools, Gaze3dConfig{}, &why));
+  EXPECT_NE(why.find("collinear"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace purkinje
