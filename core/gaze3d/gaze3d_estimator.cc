@@ -46,6 +46,23 @@ double DisparityFilter::Update(double dx) {
   return last_;
 }
 
+StereoPog StereoPogFilter::Update(const StereoPog& pog) {
+  if (!values_.empty() && ((pog.left_px - last_.left_px).norm() >= reset_px_ ||
+                           (pog.right_px - last_.right_px).norm() >= reset_px_))
+    values_.clear();  // eq 3.28: reset on a jump
+  values_.push_back(pog);
+  while (static_cast<int>(values_.size()) > window_) values_.pop_front();
+  StereoPog m;
+  m.left_px.setZero();
+  m.right_px.setZero();
+  for (const auto& v : values_) {
+    m.left_px += v.left_px / values_.size();
+    m.right_px += v.right_px / values_.size();
+  }
+  last_ = m;
+  return m;
+}
+
 std::optional<Gaze3dEstimate> ThesisGaze3dEstimator::Estimate(const StereoPog& pog,
                                                               DisparityFilter* filter) const {
   StereoPog used = pog;

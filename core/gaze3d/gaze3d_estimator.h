@@ -53,6 +53,22 @@ class DisparityFilter {
   double last_ = 0;
 };
 
+/// Moving average of both eyes' 2D POGs that resets when either eye's POG jumps by reset_px
+/// or more from its filtered value (a saccade), as eq 3.28 does for one eye. Used to smooth
+/// whole stereo POG streams for estimators other than the thesis' disparity-only filter.
+class StereoPogFilter {
+ public:
+  StereoPogFilter(int window, double reset_px) : window_(window), reset_px_(reset_px) {}
+  StereoPog Update(const StereoPog& pog);
+  void Reset() { values_.clear(); }
+
+ private:
+  int window_;
+  double reset_px_;
+  std::deque<StereoPog> values_;
+  StereoPog last_;
+};
+
 /// The thesis estimator for a calibrated depth model (from the two- or one-step calibration).
 class ThesisGaze3dEstimator {
  public:

@@ -74,6 +74,17 @@ TEST(DisparityFilter, AveragesAndResetsOnAJump) {
   EXPECT_DOUBLE_EQ(f.Update(-32), -31);
 }
 
+TEST(StereoPogFilter, AveragesBothEyesAndResetsOnASaccade) {
+  StereoPogFilter f(2, 50.0);
+  StereoPog a{{100, 100}, {60, 100}}, b{{104, 98}, {62, 102}}, c{{300, 100}, {262, 100}};
+  f.Update(a);
+  const StereoPog m = f.Update(b);
+  EXPECT_NEAR((m.left_px - Eigen::Vector2d(102, 99)).norm(), 0, 1e-12);
+  EXPECT_NEAR((m.right_px - Eigen::Vector2d(61, 101)).norm(), 0, 1e-12);
+  const StereoPog r = f.Update(c);  // 200 px saccade: window restarts at c
+  EXPECT_NEAR((r.left_px - c.left_px).norm(), 0, 1e-12);
+}
+
 TEST(Gaze3dEstimator, ThesisEstimatorUsesDepthModelClampAndPlane) {
   const StereoRig rig = DefaultRig();
   Gaze3dConfig config;

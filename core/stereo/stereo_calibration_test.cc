@@ -1,0 +1,144 @@
+#include "core/stereo/stereo_calibration.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "core/config/yaml_config.h"
+
+namespace purkinje {
+namespace {
+
+StereoRig TruthRig() {
+  return LoadStereoRig(ConfigNode::LoadFile(std::string(PURKINJE_SOURCE_DIR) +
+                                            "/scenes/endoscope/stereo_default.yaml"));
+}
+
+// 30 board poses like the thesis' (3.6.2), at 50-110 mm, tilted up to ~25 deg, with the board
+// corners projected into both images (OpenCV model) plus Gaussian corner noise.
+void SyntheticViews(const StereoRig& rig, const CheckerboardSpec& spec, double noise_px,
+                    unsigned seed, std::vector<std::vector<cv::Point2f>>* left,
+                    std::vector<std::vector<cv::Point2f>>* right) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uz(50, 110), ulat(-0.12, 0.12), tilt(-0.45, 0.45),
+      spin(-0.35, 0.35);
+  std::normal_distribution<double> n(0.0, noise_px);
+  const auto board = CheckerboardObjectPoints(spec);
+  const Eigen::Vector3d centre((spec.inner_cols - 1) * spec.square_mm / 2,
+                               (spec.inner_rows - 1) * spec.square_mm / 2, 0);
+  while (left->size() < 30) {
+    const double z = uz(rng);
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(tilt(rng), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(spin(rng), Eigen::Vector3d::UnitZ()))
+                                  .toRotationMatrix();
+    const Eigen::Vector3d t(ulat(rng) * z, ulat(rng) * z, z);
+    std::vector<cv::Point2f> l, r;
+    bool inside = true;
+    for (const auto& b : board) {
+      const Eigen::Vector3d p = R * (Eigen::Vector3d(b.x, b.y, b.z) - centre) + t;
+      const auto ul = rig.ProjectLeft(p), ur = rig.ProjectRight(p);
+      if (!ul || !ur || !rig.left.Contains(*ul) || !rig.right.Contains(*ur)) {
+        inside = false;
+        break;
+      }
+      l.emplace_back(ul->x() + n(rng), ul->y() + n(rng));
+      r.emplace_back(ur->x() + n(rng), ur->y() + n(rng));
+    }
+    if (!inside) continue;
+    left->push_back(l);
+    right->push_back(r);
+  }
+}
+
+TEST(StereoCalibration, RecoversKnownIntrinsicsAndExtrinsicsFromProjectedCorners) {
+  const StereoRig truth = TruthRig();
+  const CheckerboardSpec spec;
+  std::vector<std::vector<cv::Point2f>> l, r;
+  SyntheticViews(truth, spec, 0.1, 5, &l, &r);
+  l.push_back(std::vector<cv::Point2f>(3));  // a view with a failed detection is skipped
+  r.push_back(r.front());
+  std::string why;
+  const auto res = CalibrateStereoFromCorners(spec, l, r, cv::Size(720, 576), {}, &why);
+  ASSERT_TRUE(res) << why;
+  EXPECT_EQ(res->views_used, 30);
+  EXPECT_EQ(res->views_skipped, 1);
+  // OpenCV's RMS is per corner (both coordinates): sqrt(2) * 0.1 px = 0.141 px for the
+  // injected noise, minus the few degrees of freedom the fit absorbs.
+  EXPECT_LT(res->rms_stereo_px, 0.15);
+  // Stated tolerances for 30 views with 0.1 px corner noise: focal length 0.5 %, principal
+  // point 3 px, k1 within 0.02, baseline 1 %, rotation 0.1 deg.
+  for (auto [est, tru] :
+       {std::pair{res->rig.left, truth.left}, std::pair{res->rig.right, truth.right}}) {
+    EXPECT_NEAR(est.fx_px, tru.fx_px, 0.005 * tru.fx_px);
+    EXPECT_NEAR(est.fy_px, tru.fy_px, 0.005 * tru.fy_px);
+    EXPECT_NEAR(est.cx_px, tru.cx_px, 3.0);
+    EXPECT_NEAR(est.cy_px, tru.cy_px, 3.0);
+    EXPECT_NEAR(est.dist.k1, tru.dist.k1, 0.02);
+  }
+  EXPECT_NEAR(res->rig.BaselineMm(), truth.BaselineMm(), 0.01 * truth.BaselineMm());
+  EXPECT_LT((res->rig.t_right_from_left_mm - truth.t_right_from_left_mm).norm(), 0.1);
+  const double rot_err_deg =
+      Eigen::AngleAxisd(res->rig.R_right_from_left.transpose() * truth.R_right_from_left).angle() *
+      180 / M_PI;
+  EXPECT_LT(rot_err_deg, 0.1);
+  std::printf(
+      "stereo calibration: fx err %.3f px, cx err %.3f px, baseline err %.4f mm, rot err %.4f deg, "
+      "rms %.3f px\n",
+      res->rig.left.fx_px - truth.left.fx_px, res->rig.left.cx_px - truth.left.cx_px,
+      res->rig.BaselineMm() - truth.BaselineMm(), rot_err_deg, res->rms_stereo_px);
+}
+
+TEST(StereoCalibration, TooFewViewsIsAnError) {
+  const CheckerboardSpec spec;
+  std::vector<std::vector<cv::Point2f>> l(2, std::vector<cv::Point2f>(54)), r = l;
+  std::string why;
+  EXPECT_FALSE(CalibrateStereoFromCorners(spec, l, r, cv::Size(720, 576), {}, &why));
+  EXPECT_NE(why.find(">= 3 views"), std::string::npos) << why;
+}
+
+// A checkerboard seen through a homography, rendered with 4x4 supersampling so the true
+// corner positions are known exactly (pixel-centre convention of camera_model.h).
+TEST(StereoCalibration, DetectsCheckerboardCornersToSubPixel) {
+  const CheckerboardSpec spec;
+  const double s = 36.0;  // square size in board-image px
+  Eigen::Matrix3d H;      // board plane (px, origin at the first inner corner) -> image
+  H << 0.95, 0.12, 170.0, -0.08, 1.02, 150.0, 1.2e-4, -0.9e-4, 1.0;
+  const Eigen::Matrix3d Hinv = H.inverse();
+  cv::Mat img(576, 720, CV_8U);
+  for (int v = 0; v < img.rows; ++v)
+    for (int u = 0; u < img.cols; ++u) {
+      int white = 0;
+      for (int a = 0; a < 4; ++a)
+        for (int b = 0; b < 4; ++b) {
+          const Eigen::Vector3d q =
+              Hinv * Eigen::Vector3d(u - 0.375 + 0.25 * a, v - 0.375 + 0.25 * b, 1);
+          const double bx = q.x() / q.z() / s + 1, by = q.y() / q.z() / s + 1;  // in squares
+          const bool on_board =
+              bx >= 0 && by >= 0 && bx < spec.inner_cols + 1 && by < spec.inner_rows + 1;
+          const bool dark =
+              on_board &&
+              ((static_cast<int>(std::floor(bx)) + static_cast<int>(std::floor(by))) % 2 == 0);
+          white += dark ? 0 : 1;
+        }
+      img.at<uint8_t>(v, u) = static_cast<uint8_t>(30 + 200 * white / 16);
+    }
+  const auto corners = DetectCheckerboard(img, spec);
+  ASSERT_TRUE(corners);
+  double max_err = 0;
+  for (int r = 0; r < spec.inner_rows; ++r)
+    for (int c = 0; c < spec.inner_cols; ++c) {
+      const Eigen::Vector3d q = H * Eigen::Vector3d(c * s, r * s, 1);
+      const cv::Point2f d = (*corners)[r * spec.inner_cols + c];
+      max_err = std::max(max_err, std::hypot(d.x - q.x() / q.z(), d.y - q.y() / q.z()));
+    }
+  // findChessboardCorners may start from either end of the board; the refined corners must be
+  // within 0.15 px of the truth in the row-major order from the first inner corner.
+  EXPECT_LT(max_err, 0.15);
+  EXPECT_FALSE(DetectCheckerboard(cv::Mat(576, 720, CV_8U, cv::Scalar(128)), spec).has_value());
+}
+
+}  // namespace
+}  // namespace purkinje
