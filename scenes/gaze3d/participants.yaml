@@ -9,3 +9,5 @@ fixation_noise_px: 3.0        # independent jitter of each eye's gaze per sample
 conjugate_noise_px: 8.0       # jitter common to both eyes per sample (screen px)
 depth_bias_sd_mm: 4.0         # participant's depth-perception bias (thesis 4.6: 6.2 +- 3.6 mm)
 depth_scatter_sd_mm: 3.0      # per-target scatter of the perceived depth
+session_pg_drift_px: 0.5      # per-eye PG offset from a small head shift between the 2D
+                              # calibration and the 3D test (~9 screen px, ~0.45 deg)

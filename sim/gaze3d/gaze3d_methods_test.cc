@@ -114,13 +114,16 @@ MethodErrors RunPopulation(const ParticipantPopulation& pop, int participants, u
 TEST(Gaze3dMethods, RayEstimatorBeatsBothThesisCalibrationsWithPerEyeNoise) {
   const ParticipantPopulation pop = ParticipantPopulation::FromConfig(
       ConfigNode::LoadFile(kSrc + "/scenes/gaze3d/participants.yaml"));
-  const MethodErrors m = RunPopulation(pop, 10, 1);
-  std::printf(
-      "3D gaze, 10 synthetic participants, test board: two-step %.2f mm, one-step %.2f mm, ray MAP "
-      "%.2f mm\n",
-      m.two_step_mm, m.one_step_mm, m.ray_mm);
-  EXPECT_LT(m.ray_mm, m.two_step_mm);
-  EXPECT_LT(m.ray_mm, m.one_step_mm);
+  // Two independent populations of 10 participants each.
+  for (unsigned seed0 : {1u, 7001u}) {
+    const MethodErrors m = RunPopulation(pop, 10, seed0);
+    std::printf(
+        "3D gaze, 10 synthetic participants (seed %u), test board: two-step %.2f mm, "
+        "one-step %.2f mm, ray MAP %.2f mm\n",
+        seed0, m.two_step_mm, m.one_step_mm, m.ray_mm);
+    EXPECT_LT(m.ray_mm, m.two_step_mm);
+    EXPECT_LT(m.ray_mm, m.one_step_mm);
+  }
 }
 
 TEST(Gaze3dMethods, WithoutDepthPerceptionErrorTheRayEstimatorIsWithinFiveMillimetres) {

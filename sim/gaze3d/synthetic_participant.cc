@@ -22,6 +22,7 @@ ParticipantPopulation ParticipantPopulation::FromConfig(const ConfigNode& root) 
   p.conjugate_noise_px = root.Checked(root.Get<double>("conjugate_noise_px"), 0, 1000);
   p.depth_bias_sd_mm = root.Checked(root.Get<double>("depth_bias_sd_mm"), 0, 1000);
   p.depth_scatter_sd_mm = root.Checked(root.Get<double>("depth_scatter_sd_mm"), 0, 1000);
+  p.session_pg_drift_px = root.Checked(root.Get<double>("session_pg_drift_px"), 0, 100);
   return p;
 }
 
@@ -45,6 +46,7 @@ SyntheticParticipant SyntheticParticipant::Sample(const ParticipantPopulation& p
     s.map_[e] = m;
   }
   s.depth_bias_mm_ = pop.depth_bias_sd_mm * n01(rng);
+  for (auto& d : s.drift_px_) d = pop.session_pg_drift_px * Eigen::Vector2d(n01(rng), n01(rng));
   return s;
 }
 
@@ -55,10 +57,16 @@ Eigen::Vector2d SyntheticParticipant::PgFromScreen(int eye, const Eigen::Vector2
   return map_[eye] * Terms(n);
 }
 
-StereoPgVectors SyntheticParticipant::Measure(const StereoPog& pog, std::mt19937& rng) const {
+StereoPgVectors SyntheticParticipant::Measure(const StereoPog& pog, std::mt19937& rng,
+                                              bool drifted) const {
   std::normal_distribution<double> n(0.0, pop_.pg_noise_px);
-  return {PgFromScreen(0, pog.left_px) + Eigen::Vector2d(n(rng), n(rng)),
-          PgFromScreen(1, pog.right_px) + Eigen::Vector2d(n(rng), n(rng))};
+  StereoPgVectors pg{PgFromScreen(0, pog.left_px) + Eigen::Vector2d(n(rng), n(rng)),
+                     PgFromScreen(1, pog.right_px) + Eigen::Vector2d(n(rng), n(rng))};
+  if (drifted) {
+    pg.left_px += drift_px_[0];
+    pg.right_px += drift_px_[1];
+  }
+  return pg;
 }
 
 StereoPog SyntheticParticipant::LookAt(const Eigen::Vector3d& p, double depth_error_mm,
@@ -107,7 +115,7 @@ Gaze3dSession SimulateSession(const SyntheticParticipant& participant, const Ste
       f.p_tool_endoscope_mm = p;
       const double depth_error = participant.depth_bias_mm() + scatter(rng);
       for (int k = 0; k < options.samples_per_target; ++k)
-        f.pg.push_back(participant.Measure(participant.LookAt(p, depth_error, rng), rng));
+        f.pg.push_back(participant.Measure(participant.LookAt(p, depth_error, rng), rng, true));
       out.push_back(f);
     }
     return out;

@@ -27,6 +27,7 @@ struct ParticipantPopulation {
   double conjugate_noise_px = 8.0;
   double depth_bias_sd_mm = 4.0;
   double depth_scatter_sd_mm = 3.0;
+  double session_pg_drift_px = 0.0;  // sd of a per-eye PG offset between 2D calib and 3D test
   /// Reads scenes/gaze3d/participants.yaml; throws ConfigError naming the field.
   static ParticipantPopulation FromConfig(const ConfigNode& root);
 };
@@ -40,8 +41,9 @@ class SyntheticParticipant {
   /// True PG vector of one eye (0 left, 1 right) looking at screen point `screen_px`.
   Eigen::Vector2d PgFromScreen(int eye, const Eigen::Vector2d& screen_px) const;
   /// One tracker sample of both eyes looking at the screen points `pog` (true gaze), with PG
-  /// measurement noise.
-  StereoPgVectors Measure(const StereoPog& pog, std::mt19937& rng) const;
+  /// measurement noise; `drifted` adds the per-eye PG offset that a small head shift between
+  /// the 2D calibration and the 3D test causes.
+  StereoPgVectors Measure(const StereoPog& pog, std::mt19937& rng, bool drifted = false) const;
   /// True screen POGs of one gaze sample at a 3D target: the target is perceived
   /// `depth_error_mm` further along the line from the cameras' midpoint, each eye looks at that
   /// point's projection on its screen, plus conjugate and per-eye fixation jitter.
@@ -58,6 +60,7 @@ class SyntheticParticipant {
   StereoRig rig_;
   Eigen::Matrix<double, 2, 6> map_[2];  // PG = map * (n.x^2, n.x n.y, n.y^2, n.x, n.y, 1)
   double depth_bias_mm_ = 0;
+  Eigen::Vector2d drift_px_[2] = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
 };
 
 /// Samples of one fixation on a tool position.
