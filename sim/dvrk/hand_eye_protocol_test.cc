@@ -7,7 +7,9 @@
 
 #include "core/calib/hand_eye_calibration.h"
 #include "core/config/yaml_config.h"
+#include "core/stereo/stereo_calibration.h"
 #include "sim/dvrk/psm_kinematics.h"
+#include "sim/endoscope/checkerboard_views.h"
 
 namespace purkinje::sim {
 namespace {
@@ -30,12 +32,20 @@ struct Outcome {
   int positions;
 };
 
-Outcome RunHandEye(double noise_px, unsigned seed) {
-  const StereoRig rig = LoadStereoRig(ConfigNode::LoadFile(kSrc + "/scenes/endoscope/stereo_default.yaml"));
-  const PsmKinematics psm = PsmKinematics::LoadFile(kSrc + "/scenes/dvrk/psm_large_needle_driver.yaml");
+StereoRig TrueRig() {
+  return LoadStereoRig(ConfigNode::LoadFile(kSrc + "/scenes/endoscope/stereo_default.yaml"));
+}
+
+// Tips are imaged by the true rig; the calibration uses `rig_used` (the truth, or one calibrated
+// from checkerboard views) - the endoscope calibration error then enters the hand-eye error.
+Outcome RunHandEye(double noise_px, unsigned seed, const StereoRig& rig_used) {
+  const StereoRig rig = TrueRig();
+  const PsmKinematics psm =
+      PsmKinematics::LoadFile(kSrc + "/scenes/dvrk/psm_large_needle_driver.yaml");
   const Eigen::Isometry3d T = EndoscopeFromPsm();
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> yaw(-0.5, 0.5), pitch(-0.5, 0.5), ins(80, 200), wrist(-0.6, 0.6);
+  std::uniform_real_distribution<double> yaw(-0.5, 0.5), pitch(-0.5, 0.5), ins(80, 200),
+      wrist(-0.6, 0.6);
   std::normal_distribution<double> n(0.0, noise_px);
   std::vector<HandEyeObservation> obs;
   std::vector<Eigen::Vector3d> tips;
@@ -61,7 +71,7 @@ Outcome RunHandEye(double noise_px, unsigned seed) {
     obs.push_back(o);
     tips.push_back(p_psm);
   }
-  const auto res = CalibrateHandEye(rig, obs);
+  const auto res = CalibrateHandEye(rig_used, obs);
   EXPECT_TRUE(res);
   double err = 0;
   for (const auto& p : tips) err += (res->T_endoscope_from_psm * p - T * p).norm() / tips.size();
@@ -69,19 +79,36 @@ Outcome RunHandEye(double noise_px, unsigned seed) {
 }
 
 TEST(HandEyeProtocol, ThirtyPsmPositionsCalibrateWithinHalfAMillimetre) {
-  const Outcome o = RunHandEye(0.5, 21);
+  const Outcome o = RunHandEye(0.5, 21, TrueRig());
   ASSERT_EQ(o.positions, 30);
   EXPECT_LT(o.true_error_mm, 0.5);
-  std::printf("hand-eye, simulated PSM, 30 positions, 0.5 px tip noise: transform error %.3f mm, "
-              "residual to triangulated tips (thesis 4.5 figure) %.3f mm\n",
-              o.true_error_mm, o.thesis_residual_mm);
+  std::printf(
+      "hand-eye, simulated PSM, 30 positions, 0.5 px tip noise: transform error %.3f mm, "
+      "residual to triangulated tips (thesis 4.5 figure) %.3f mm\n",
+      o.true_error_mm, o.thesis_residual_mm);
   // With 2 px of tip-localisation error (a manual click, as in the thesis) the residual figure
   // reaches the thesis' millimetres while the fitted transform stays well below.
-  const Outcome manual = RunHandEye(2.0, 22);
+  const Outcome manual = RunHandEye(2.0, 22, TrueRig());
   EXPECT_GT(manual.thesis_residual_mm, 1.0);
   EXPECT_LT(manual.true_error_mm, manual.thesis_residual_mm);
-  std::printf("hand-eye, 2 px tip noise: transform error %.3f mm, residual %.3f mm\n", manual.true_error_mm,
-              manual.thesis_residual_mm);
+  std::printf("hand-eye, 2 px tip noise: transform error %.3f mm, residual %.3f mm\n",
+              manual.true_error_mm, manual.thesis_residual_mm);
+}
+
+TEST(HandEyeProtocol, WithACheckerboardCalibratedEndoscope) {
+  // The realistic chain: endoscope calibrated from 30 checkerboard views (0.1 px corners), then
+  // the hand-eye from 30 tool positions with 0.5 px tip noise, judged against the truth.
+  const StereoRig truth = TrueRig();
+  const CheckerboardSpec spec;
+  const CheckerboardViews views = SyntheticCheckerboardViews(truth, spec, 30, 0.1, 31);
+  const auto cal = CalibrateStereoFromCorners(spec, views.left, views.right, cv::Size(720, 576));
+  ASSERT_TRUE(cal);
+  const Outcome o = RunHandEye(0.5, 23, cal->rig);
+  EXPECT_LT(o.true_error_mm, 0.5);
+  std::printf(
+      "hand-eye with a calibrated endoscope (0.1 px corners, 0.5 px tips): transform error "
+      "%.3f mm, residual %.3f mm\n",
+      o.true_error_mm, o.thesis_residual_mm);
 }
 
 }  // namespace
