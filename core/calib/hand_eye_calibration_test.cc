@@ -92,5 +92,28 @@ TEST(HandEyeCalibration, HalfPixelTipNoiseGivesSubHalfMillimetreTransform) {
       img, fit3d, thesis);
 }
 
+TEST(HandEyeCalibration, UntriangulableTipsAreSkippedAndCounted) {
+  const StereoRig rig = DefaultRig();
+  const Eigen::Isometry3d T = TrueEndoscopeFromPsm();
+  std::vector<HandEyeObservation> obs;
+  for (int i = 0; i < 12; ++i) {
+    const Eigen::Vector3d p_endo(-20.0 + 4 * i, 8.0 * std::sin(i), 70.0 + 3 * i);
+    HandEyeObservation o;
+    o.p_psm_mm = T.inverse() * p_endo;
+    o.uv_left_px = *rig.ProjectLeft(p_endo);
+    o.uv_right_px = *rig.ProjectRight(p_endo);
+    obs.push_back(o);
+  }
+  obs[4].uv_right_px.x() += 200;  // a mismatched tip: the rays meet behind the cameras
+  const auto r = CalibrateHandEye(rig, obs);
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->used, 11);
+  EXPECT_EQ(r->skipped, 1);
+  EXPECT_LT((r->T_endoscope_from_psm.matrix() - T.matrix()).norm(), 1e-6);
+  // Fewer than 3 usable tips: refused.
+  obs.resize(2);
+  EXPECT_FALSE(CalibrateHandEye(rig, obs).has_value());
+}
+
 }  // namespace
 }  // namespace purkinje

@@ -31,7 +31,7 @@ Gaze3dConfig Gaze3dConfig::FromConfig(const ConfigNode& root) {
   } else {
     r["correction"].Fail("expected none | offset | affine, got '" + corr + "'");
   }
-  c.ray.huber_sigma = r.Checked(r.Get<double>("huber_sigma"), 0.0, 1e3);
+  c.ray.robust_sigma = r.Checked(r.Get<double>("robust_sigma"), 0.0, 1e3);
   c.ray.depth_prior = r.Get<bool>("depth_prior");
   c.ray.depth_prior_sd_scale = r.Checked(r.Get<double>("depth_prior_sd_scale"), 1e-6, 1e3);
   c.ray.depth_prior_min_sd_mm = r.Checked(r.Get<double>("depth_prior_min_sd_mm"), 1e-6, 1e4);

@@ -24,7 +24,7 @@ struct Gaze3dConfig {
 
   struct RayEstimator {
     PogCorrection correction = PogCorrection::kAffine;
-    double huber_sigma = 3.0;
+    double robust_sigma = 3.0;
     bool depth_prior = true;
     double depth_prior_sd_scale = 1.0;
     double depth_prior_min_sd_mm = 5.0;

@@ -134,8 +134,11 @@ std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
   est.corr_left_ = *ml;
   est.corr_right_ = *mr;
 
-  // 1b. Robust refinement (Huber at huber_sigma robust standard deviations of the residual).
-  if (kind != PogCorrection::kNone && config.ray.huber_sigma > 0) {
+  // 1b. Robust refinement: Cauchy loss at robust_sigma robust standard deviations of the
+  // residual. Its influence falls off for large residuals, so a whole stray fixation (every
+  // sample of one target off) barely moves the correction; Huber's bounded but constant
+  // influence still pulled it by several px in the tests.
+  if (kind != PogCorrection::kNone && config.ray.robust_sigma > 0) {
     std::vector<double> rl;
     for (size_t i = 0; i < n; ++i) {
       rl.push_back((est.corr_left_ * pl[i].homogeneous() - tl[i]).norm());
@@ -151,10 +154,10 @@ std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
     for (size_t i = 0; i < n; ++i) {
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CorrectionResidual, 2, 6>(
                                    new CorrectionResidual(pl[i], tl[i])),
-                               new ceres::HuberLoss(config.ray.huber_sigma * sigma), ml6);
+                               new ceres::CauchyLoss(config.ray.robust_sigma * sigma), ml6);
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<CorrectionResidual, 2, 6>(
                                    new CorrectionResidual(pr[i], tr[i])),
-                               new ceres::HuberLoss(config.ray.huber_sigma * sigma), mr6);
+                               new ceres::CauchyLoss(config.ray.robust_sigma * sigma), mr6);
     }
     if (kind == PogCorrection::kOffset) {
       // Only the offsets (entries 2 and 5) are free.
@@ -175,7 +178,7 @@ std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
     }
   }
 
-  // 1c. Residual covariance of (left u, v, right u, v), with samples beyond huber_sigma
+  // 1c. Residual covariance of (left u, v, right u, v), with samples beyond robust_sigma
   // robust deviations left out so a stray fixation does not inflate it.
   std::vector<Eigen::Vector4d> res;
   for (size_t i = 0; i < n; ++i) {
@@ -186,8 +189,8 @@ std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
   }
   std::vector<double> norms;
   for (const auto& r : res) norms.push_back(r.norm());
-  const double cut = config.ray.huber_sigma > 0
-                         ? std::max(1e-6, config.ray.huber_sigma * 1.4826 * Median(norms))
+  const double cut = config.ray.robust_sigma > 0
+                         ? std::max(1e-6, config.ray.robust_sigma * 1.4826 * Median(norms))
                          : std::numeric_limits<double>::infinity();
   Eigen::Vector4d mean = Eigen::Vector4d::Zero();
   int kept = 0;
@@ -238,7 +241,7 @@ std::optional<Gaze3dEstimate> RayGazeEstimator::Estimate(const StereoPog& pog) c
   problem.AddResidualBlock(
       new ceres::AutoDiffCostFunction<WhitenedStereoReprojection, 4, 3>(
           new WhitenedStereoReprojection(rig_, c, whitening_)),
-      config_.ray.huber_sigma > 0 ? new ceres::HuberLoss(config_.ray.huber_sigma) : nullptr, p);
+      config_.ray.robust_sigma > 0 ? new ceres::HuberLoss(config_.ray.robust_sigma) : nullptr, p);
   if (config_.ray.depth_prior)
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DepthPrior, 1, 3>(
                                  new DepthPrior(prior_mean_mm_, prior_sd_mm_)),

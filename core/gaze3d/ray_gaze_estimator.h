@@ -5,7 +5,7 @@
 // two back-projected rays meet. Raw triangulation is very noisy with a 5 mm baseline, so:
 //  1. Calibration (same data as the two-step calibration: 2D POGs while looking at the tool
 //     tip): a per-eye screen correction (offset or affine, per participant) is fitted with
-//     Ceres (Huber loss) so the corrected POGs match the tip's projections; the 4x4
+//     Ceres (Cauchy loss) so the corrected POGs match the tip's projections; the 4x4
 //     covariance of the remaining residuals (left u, v, right u, v) is estimated, which
 //     captures each eye's noise, their correlation (conjugate eye movements) and the
 //     participant's vergence/depth-perception scatter; a Gaussian prior on depth is taken

@@ -42,6 +42,38 @@ TEST(RayGazeEstimator, RemovesKnownPerEyeAffineBiasExactly) {
   }
 }
 
+TEST(RayGazeEstimator, AStrayCalibrationFixationDoesNotPullTheCorrection) {
+  // 9 targets x 20 noisy samples; one target's samples are off by 60 px in the left eye (the
+  // participant looked elsewhere). The robust (Cauchy) fit keeps the correction close to identity.
+  const StereoRig rig = testing::DefaultEndoscope();
+  std::mt19937 rng(12);
+  std::normal_distribution<double> n(0.0, 2.0);
+  std::vector<StereoPog> pogs;
+  std::vector<Eigen::Vector3d> tools;
+  const auto board = testing::CalibrationBoard();
+  for (size_t t = 0; t < board.size(); ++t)
+    for (int k = 0; k < 20; ++k) {
+      StereoPog p{*rig.ProjectLeft(board[t]) + Eigen::Vector2d(n(rng), n(rng)),
+                  *rig.ProjectRight(board[t]) + Eigen::Vector2d(n(rng), n(rng))};
+      if (t == 2) p.left_px += Eigen::Vector2d(60, -20);
+      pogs.push_back(p);
+      tools.push_back(board[t]);
+    }
+  Gaze3dConfig robust, plain;
+  plain.ray.robust_sigma = 0;
+  const auto a = RayGazeEstimator::Calibrate(rig, pogs, tools, robust);
+  const auto b = RayGazeEstimator::Calibrate(rig, pogs, tools, plain);
+  ASSERT_TRUE(a && b);
+  // Effect of each correction at the image centre, against the identity.
+  const Eigen::Vector2d centre(360, 288);
+  const double robust_shift = (a->left_correction() * centre.homogeneous() - centre).norm();
+  const double plain_shift = (b->left_correction() * centre.homogeneous() - centre).norm();
+  std::printf("stray fixation: correction shift at the centre %.2f px robust, %.2f px plain\n",
+              robust_shift, plain_shift);
+  EXPECT_LT(robust_shift, 2.0);
+  EXPECT_LT(robust_shift, 0.5 * plain_shift);
+}
+
 TEST(RayGazeEstimator, RefusesCollinearPogsForTheAffineCorrection) {
   const StereoRig rig = testing::DefaultEndoscope();
   std::vector<StereoPog> pogs;

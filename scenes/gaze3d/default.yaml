@@ -23,7 +23,9 @@ disparity_filter:
 # Stronger estimator (beyond the thesis, core/gaze3d/ray_gaze_estimator.h).
 ray_estimator:
   correction: affine           # per-eye screen correction: none | offset | affine
-  huber_sigma: 3.0             # robust loss on whitened residuals (in noise standard deviations)
+  robust_sigma: 3.0            # robust loss scale in noise standard deviations: Cauchy for the
+                               # correction fit (a stray fixation is a cluster outlier), Huber
+                               # for the per-sample estimate; 0 = plain least squares
   depth_prior: true            # Gaussian prior on depth from the calibration targets
   depth_prior_sd_scale: 1.0    # prior sd = scale * sd of the calibration depths
   depth_prior_min_sd_mm: 5.0
