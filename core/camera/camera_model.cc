@@ -23,10 +23,8 @@ Eigen::Vector2d CameraIntrinsics::Undistort(const Eigen::Vector2d& xy_d) const {
     if (f.squaredNorm() < 1e-24) break;
     constexpr double h = 1e-7;
     Eigen::Matrix2d J;
-    J.col(0) =
-        (Distort(xy + Eigen::Vector2d(h, 0)) - Distort(xy - Eigen::Vector2d(h, 0))) / (2 * h);
-    J.col(1) =
-        (Distort(xy + Eigen::Vector2d(0, h)) - Distort(xy - Eigen::Vector2d(0, h))) / (2 * h);
+    J.col(0) = (Distort(xy + Eigen::Vector2d(h, 0)) - Distort(xy - Eigen::Vector2d(h, 0))) / (2 * h);
+    J.col(1) = (Distort(xy + Eigen::Vector2d(0, h)) - Distort(xy - Eigen::Vector2d(0, h))) / (2 * h);
     xy -= J.lu().solve(f);
   }
   return xy;

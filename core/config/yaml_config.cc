@@ -12,8 +12,8 @@ ConfigNode ConfigNode::LoadFile(const std::string& path) {
   try {
     return ConfigNode(YAML::LoadFile(path), path, "");
   } catch (const YAML::Exception& e) {
-    throw ConfigError(fmt::format("{}:{}:{}: YAML syntax error: {}", path, e.mark.line + 1,
-                                  e.mark.column + 1, e.msg));
+    throw ConfigError(
+        fmt::format("{}:{}:{}: YAML syntax error: {}", path, e.mark.line + 1, e.mark.column + 1, e.msg));
   }
 }
 
@@ -28,8 +28,7 @@ ConfigNode ConfigNode::LoadString(const std::string& text, const std::string& so
 
 std::string ConfigNode::Where() const {
   const YAML::Mark m = node_.Mark();
-  const std::string loc =
-      m.is_null() ? file_ : fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1);
+  const std::string loc = m.is_null() ? file_ : fmt::format("{}:{}:{}", file_, m.line + 1, m.column + 1);
   return path_.empty() ? loc : fmt::format("{}: field '{}'", loc, path_);
 }
 

@@ -21,11 +21,11 @@ struct PupilPrior {
 
 /// A detected pupil.
 struct PupilDetection {
-  Ellipse ellipse;                  // sub-pixel contour fit
-  Eigen::Vector2d center_px{0, 0};  // = ellipse centre
-  double diameter_px = 0;           // 2 * semi-major axis
-  double confidence = 0;            // 0..1 (support / inlier share; see the detector)
-  int feature_points = 0;           // edge points offered to the fit
+  Ellipse ellipse;                   // sub-pixel contour fit
+  Eigen::Vector2d center_px{0, 0};   // = ellipse centre
+  double diameter_px = 0;            // 2 * semi-major axis
+  double confidence = 0;             // 0..1 (support / inlier share; see the detector)
+  int feature_points = 0;            // edge points offered to the fit
   int inliers = 0;
   Eigen::Vector2d rough_center_px{0, 0};  // before contour fitting (gradient centre etc.)
 };
@@ -33,8 +33,8 @@ struct PupilDetection {
 /// Optional intermediate products for the `--steps-out` views (thesis figs 3.14-3.21).
 struct PupilDebug {
   cv::Rect roi;
-  cv::Mat objective_map;    // gradient objective f(c), CV_32F, ROI-sized
-  cv::Mat filtered, edges;  // CV_8U, ROI-sized
+  cv::Mat objective_map;             // gradient objective f(c), CV_32F, ROI-sized
+  cv::Mat filtered, edges;           // CV_8U, ROI-sized
   std::vector<Eigen::Vector2d> ray_ends_px, candidates_px, feature_points_px, inliers_px;
 };
 

@@ -1,8 +1,8 @@
 #include "core/geometry/ellipse.h"
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <numbers>
+#include <Eigen/Dense>
 
 namespace purkinje {
 namespace {

@@ -58,7 +58,9 @@ TEST(Ellipse, DirectFitOnNoisyArcIsClose) {
   EXPECT_NEAR(fit->a, 30, 0.2);
 }
 
-TEST(Ellipse, TooFewPointsFails) { EXPECT_FALSE(FitEllipse({{0, 0}, {1, 0}, {0, 1}}).has_value()); }
+TEST(Ellipse, TooFewPointsFails) {
+  EXPECT_FALSE(FitEllipse({{0, 0}, {1, 0}, {0, 1}}).has_value());
+}
 
 }  // namespace
 }  // namespace purkinje

@@ -2,8 +2,9 @@
 // crash loses at most the line being written.
 #pragma once
 
-#include <fstream>
 #include <nlohmann/json.hpp>
+
+#include <fstream>
 #include <string>
 
 namespace purkinje {
