@@ -1,6 +1,7 @@
 // Test-only helpers shared by the core/gaze3d tests (header only, not part of the library):
-// the default stereo endoscope and the two 9-position boards of thesis figure 4.8 (3 rows x 3
-// columns at varying heights), in the endoscope frame.
+// the default stereo endoscope and two 9-position boards like those of thesis figure 4.8 (3 rows
+// x 3 columns at varying heights; the figure is missing, so the positions are ours), in the
+// endoscope frame.
 #pragma once
 
 #include <string>
