@@ -23,11 +23,13 @@ struct GlintTruth {
 };
 
 struct EyeTruth {
-  Eigen::Vector2d pupil_center_px{0, 0};  // image of the true 3D pupil centre through the cornea
-  Ellipse pupil_ellipse;                  // ellipse fitted to the imaged pupil boundary
-  double pupil_visible_fraction = 1.0;    // fraction of the pupil boundary not behind lids
-  std::vector<GlintTruth> glints;         // one per LED, in rig order
-  std::vector<GlintTruth> spurious_glints;  // reflections on spectacle surfaces (led id + "@lens")
+  Eigen::Vector2d pupil_center_px{0, 0};    // image of the true 3D pupil centre through the cornea
+  Ellipse pupil_ellipse;                    // ellipse fitted to the imaged pupil boundary
+  double pupil_visible_fraction = 1.0;      // fraction of the pupil boundary not behind lids
+  std::vector<GlintTruth> glints;           // one per LED, in rig order
+  std::vector<GlintTruth> spurious_glints;  // reflections on spectacle surfaces (led id +
+                                            // "@lens_front" / "@lens_back")
+  std::vector<GlintTruth> fourth_purkinje;  // P4 images (led id + "@P4"), when rendered
   Eigen::Vector3d cornea_center_mm{0, 0, 0};
   double cornea_radius_mm = 0;
   double cornea_refractive_index = 0;

@@ -44,25 +44,39 @@ struct SpectacleLens {
 
 /// One subject's eye anatomy and appearance (a file in scenes/subjects/).
 struct EyeAnatomy {
-  double cornea_radius_mm = 7.8;             // anterior surface, apex radius of curvature
-  double cornea_asphericity_q = 0.0;         // conic constant Q (0 sphere, -0.26 Navarro)
-  double cornea_refractive_index = 1.3375;   // single effective index behind the cornea
-  double cornea_center_to_rotation_mm = 5.3; // D: cornea centre of curvature to rotation centre
+  double cornea_radius_mm = 7.8;              // anterior surface, apex radius of curvature
+  double cornea_asphericity_q = 0.0;          // conic constant Q (0 sphere, -0.26 Navarro)
+  double cornea_refractive_index = 1.3375;    // single effective index behind the cornea
+  double cornea_center_to_rotation_mm = 5.3;  // D: cornea centre of curvature to rotation centre
   double pupil_center_to_cornea_center_mm = 4.2;  // K: iris plane depth behind cornea centre
-  double eyeball_radius_mm = 12.0;           // sclera sphere about the rotation centre
+  double eyeball_radius_mm = 12.0;                // sclera sphere about the rotation centre
   double iris_radius_mm = 5.9;
-  double kappa_horizontal_deg = 5.0;         // visual axis offset, nasal positive
-  double kappa_vertical_deg = 1.5;           // visual axis offset, up positive
-  double pupil_shift_mm_per_mm = 0.03;       // pupil centre shift per mm of diameter (nasal)
-  double iris_albedo = 0.45;                 // near-IR reflectance (0..1)
+  double kappa_horizontal_deg = 5.0;    // visual axis offset, nasal positive
+  double kappa_vertical_deg = 1.5;      // visual axis offset, up positive
+  double pupil_shift_mm_per_mm = 0.03;  // pupil centre shift per mm of diameter (nasal)
+  double iris_albedo = 0.45;            // near-IR reflectance (0..1)
   double sclera_albedo = 0.75;
   double skin_albedo = 0.60;
-  double pupil_albedo = 0.02;                // dark-pupil retro-reflection
-  double lid_aperture_mm = 10.0;             // open palpebral fissure height at primary gaze
-  double eyelash_density = 1.0;              // 0 none, 1 typical
-  bool mascara = false;                      // dark lashes/lid margins as distractors
+  double pupil_albedo = 0.02;     // dark-pupil retro-reflection
+  double lid_aperture_mm = 10.0;  // open palpebral fissure height at primary gaze
+  double eyelash_density = 1.0;   // 0 none, 1 typical
+  bool mascara = false;           // dark lashes/lid margins as distractors
   std::optional<SpectacleLens> spectacles;
-  uint64_t texture_seed = 1;                 // iris/skin texture
+  uint64_t texture_seed = 1;  // iris/skin texture
+  // Added by sim/eye (periocular shape and appearance; all optional with typical defaults):
+  double iris_texture_contrast = 1.0;         // 0 uniform iris albedo, 1 typical texture
+  double lid_clearance_mm = 0.7;              // lid surface radius beyond the corneal apex
+  double lid_upper_fraction = 0.45;           // part of the fissure above the eye centre
+  double upper_lid_follow = 0.9;              // upper-lid travel per unit of gaze (vertical)
+  double lower_lid_follow = 0.4;              // lower-lid travel per unit of gaze (vertical)
+  double palpebral_half_width_mm = 12.0;      // eye centre to canthus
+  double face_depth_mm = 6.5;                 // skin plane in front of the rotation centre
+  double canthal_tilt_mm = 1.0;               // temporal canthus higher than the nasal one
+  double lid_shape_skew = 1.0;                // nasal/temporal asymmetry of the lid curves
+  double skin_texture_contrast = 1.0;         // 0 uniform skin and sclera, 1 typical
+  double posterior_lens_depth_mm = 7.2;       // corneal apex to posterior lens pole (P4)
+  double posterior_lens_radius_mm = 6.0;      // posterior lens surface radius (P4)
+  double posterior_lens_reflectance = 0.001;  // lens/vitreous Fresnel reflectance (P4)
 };
 
 /// One infrared LED: a small emitting disc facing `direction_head` (unit).
@@ -82,9 +96,9 @@ struct SensorModel {
   double exposure_ms = 8.0;
   double full_well_electrons = 6000;
   double read_noise_electrons = 4.0;
-  double gain = 1.0;             // signal scaling before quantisation
-  int raw_bits = 12;             // 12 or 16-bit raw output alongside the 8-bit image
-  double focus_distance_mm = 35; // distance in focus; defocus blur from f_number elsewhere
+  double gain = 1.0;              // signal scaling before quantisation
+  int raw_bits = 12;              // 12 or 16-bit raw output alongside the 8-bit image
+  double focus_distance_mm = 35;  // distance in focus; defocus blur from f_number elsewhere
   bool noise = true;
 };
 
@@ -102,20 +116,24 @@ struct EyeRig {
 
 /// The eye in one frame.
 struct EyeState {
-  double gaze_yaw_deg = 0;             // visual-axis direction in the head frame
+  double gaze_yaw_deg = 0;  // visual-axis direction in the head frame
   double gaze_pitch_deg = 0;
   double pupil_diameter_mm = 4.0;
-  double blink = 0;                    // lid closure 0 (open) .. 1 (closed)
+  double blink = 0;                                          // lid closure 0 (open) .. 1 (closed)
   Eigen::Vector3d head_offset_mm = Eigen::Vector3d::Zero();  // head slip in the head frame
   Eigen::Vector2d gaze_velocity_deg_s = Eigen::Vector2d::Zero();  // for motion blur
 };
 
 /// Rendering quality knobs.
 struct RenderOptions {
-  int samples_per_pixel = 4;    // anti-aliasing where the image has edges (adaptive)
-  bool fourth_purkinje = false; // add the faint P4 image (posterior lens reflection)
+  int samples_per_pixel = 4;     // anti-aliasing where the image has edges (adaptive)
+  bool fourth_purkinje = false;  // add the faint P4 image (posterior lens reflection)
   bool motion_blur = true;
   bool defocus = true;
+  // Added by sim/eye. motion_blur and defocus are applied by the sensor model
+  // (sim/camera/sensor_model.h); the ray tracer renders the instantaneous, in-focus image.
+  bool glints = true;          // render corneal and spectacle glints (off: for truth tests)
+  bool pupil_as_iris = false;  // give the pupil the iris albedo (for coverage tests)
 };
 
 }  // namespace purkinje::sim

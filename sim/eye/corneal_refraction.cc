@@ -1,0 +1,63 @@
+#include "sim/eye/corneal_refraction.h"
+
+#include <cmath>
+
+namespace purkinje::sim {
+
+std::optional<RefractionPoint> SolveSphereRefraction(const Eigen::Vector3d& c, double R, double n1,
+                                                     double n2, const Eigen::Vector3d& C,
+                                                     const Eigen::Vector3d& Q) {
+  const Eigen::Vector3d cc = C - c, qc = Q - c;
+  const double dc = cc.norm();
+  if (dc <= R || qc.norm() >= R) return std::nullopt;
+  const Eigen::Vector3d u = cc / dc;
+  Eigen::Vector3d w = qc - qc.dot(u) * u;
+  if (w.norm() < 1e-12 * R) {
+    // Target on the camera-centre line: the undeviated ray along the normal.
+    RefractionPoint r;
+    r.normal = u;
+    r.point_mm = c + R * u;
+    return r;
+  }
+  w.normalize();
+  // g(theta) = n1 (d_in . t) - n2 (d_t . t): Snell's law in tangential form (n1 sin i =
+  // n2 sin r). g(0) < 0 (normal incidence, target off to +w); it rises as the entry point
+  // moves towards the limb theta_max where the camera ray grazes the sphere.
+  const double theta_max = std::acos(R / dc);
+  auto g = [&](double th, Eigen::Vector3d* P, Eigen::Vector3d* n) {
+    *n = std::cos(th) * u + std::sin(th) * w;
+    *P = c + R * *n;
+    const Eigen::Vector3d t = -std::sin(th) * u + std::cos(th) * w;
+    return n1 * (*P - C).normalized().dot(t) - n2 * (Q - *P).normalized().dot(t);
+  };
+  Eigen::Vector3d P, n;
+  // Bracket the first sign change on a coarse grid, then bisect.
+  constexpr int kGrid = 32;
+  double lo = 0, hi = -1;
+  double prev = g(0, &P, &n);
+  for (int i = 1; i <= kGrid; ++i) {
+    const double th = theta_max * (1 - 1e-9) * i / kGrid;
+    const double gi = g(th, &P, &n);
+    if (prev <= 0 && gi > 0) {
+      lo = theta_max * (1 - 1e-9) * (i - 1) / kGrid;
+      hi = th;
+      break;
+    }
+    prev = gi;
+  }
+  if (hi < 0) return std::nullopt;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    if (g(mid, &P, &n) <= 0)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  g(0.5 * (lo + hi), &P, &n);
+  RefractionPoint r;
+  r.point_mm = P;
+  r.normal = n;
+  return r;
+}
+
+}  // namespace purkinje::sim

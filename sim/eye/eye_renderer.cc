@@ -1,0 +1,94 @@
+#include "sim/eye/eye_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "sim/eye/disc_pixel_coverage.h"
+#include "sim/eye/eye_ground_truth.h"
+#include "sim/eye/eye_scene.h"
+#include "sim/eye/procedural_texture.h"
+#include "sim/eye/ray_table.h"
+
+namespace purkinje::sim {
+
+EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
+                    const EyeState& state, const RenderOptions& options, uint64_t seed) {
+  const CameraIntrinsics& cam = rig.camera;
+  if (options.samples_per_pixel < 1)
+    throw std::invalid_argument("RenderOptions.samples_per_pixel must be >= 1");
+  const auto table = GetRayTable(cam);  // validates the image size and focal lengths
+  const EyeScene scene = PrepareEyeScene(rig, anatomy, side, state, options);
+  const int W = cam.width_px, H = cam.height_px;
+
+  EyeRender out;
+  out.irradiance.create(H, W, CV_32FC1);
+  thread_local std::vector<uint8_t> material;
+  material.resize(static_cast<size_t>(W) * H);
+
+  // Pass 1: one ray through each pixel centre.
+  for (int v = 0; v < H; ++v) {
+    float* row = out.irradiance.ptr<float>(v);
+    uint8_t* mrow = &material[static_cast<size_t>(v) * W];
+    for (int u = 0; u < W; ++u) {
+      double dx, dy;
+      table->Direction(u, v, 0.5, 0.5, &dx, &dy);
+      const RayHit h = TraceRay(scene, Eigen::Vector3d(dx, dy, 1.0), options);
+      row[u] = static_cast<float>(h.radiance);
+      mrow[u] = static_cast<uint8_t>(h.material);
+    }
+  }
+
+  // Pass 2: adaptive supersampling of pixels on a material edge (pupil boundary, limbus, lid
+  // margins, frame): n x n stratified samples, jittered within their strata by a hash of the
+  // seed and the pixel, replacing the centre sample.
+  const int n = static_cast<int>(
+      std::floor(std::sqrt(static_cast<double>(options.samples_per_pixel)) + 1e-9));
+  if (n > 1) {
+    for (int v = 0; v < H; ++v) {
+      for (int u = 0; u < W; ++u) {
+        const uint8_t m = material[static_cast<size_t>(v) * W + u];
+        const bool edge = (u > 0 && material[static_cast<size_t>(v) * W + u - 1] != m) ||
+                          (u + 1 < W && material[static_cast<size_t>(v) * W + u + 1] != m) ||
+                          (v > 0 && material[static_cast<size_t>(v - 1) * W + u] != m) ||
+                          (v + 1 < H && material[static_cast<size_t>(v + 1) * W + u] != m);
+        if (!edge) continue;
+        uint64_t h = SplitMix64(seed ^ (static_cast<uint64_t>(v) * W + u) * 0x9E3779B97F4A7C15ull);
+        double sum = 0;
+        for (int j = 0; j < n; ++j) {
+          for (int i = 0; i < n; ++i) {
+            h = SplitMix64(h);
+            const double ju = HashToUnit(h);
+            h = SplitMix64(h);
+            const double jv = HashToUnit(h);
+            double dx, dy;
+            table->Direction(u, v, (i + ju) / n, (j + jv) / n, &dx, &dy);
+            sum += TraceRay(scene, Eigen::Vector3d(dx, dy, 1.0), options).radiance;
+          }
+        }
+        out.irradiance.at<float>(v, u) = static_cast<float>(sum / (n * n));
+      }
+    }
+  }
+
+  // Ground truth, and the glints drawn as discs integrated exactly over each pixel's area.
+  GroundTruth gt = ComputeGroundTruth(scene, cam, state.blink, options);
+  for (const GlintDisc& g : gt.discs) {
+    const int u0 = std::max(0, static_cast<int>(std::floor(g.px.x() - g.radius_px + 0.5)));
+    const int u1 = std::min(W - 1, static_cast<int>(std::ceil(g.px.x() + g.radius_px - 0.5)));
+    const int v0 = std::max(0, static_cast<int>(std::floor(g.px.y() - g.radius_px + 0.5)));
+    const int v1 = std::min(H - 1, static_cast<int>(std::ceil(g.px.y() + g.radius_px - 0.5)));
+    for (int v = v0; v <= v1; ++v) {
+      for (int u = u0; u <= u1; ++u) {
+        const double a = DiscRectangleOverlap(g.px.x(), g.px.y(), g.radius_px, u - 0.5, v - 0.5,
+                                              u + 0.5, v + 0.5);
+        if (a > 0) out.irradiance.at<float>(v, u) += static_cast<float>(a * g.radiance);
+      }
+    }
+  }
+  out.truth = std::move(gt.truth);
+  return out;
+}
+
+}  // namespace purkinje::sim

@@ -1,0 +1,160 @@
+// The eye scene of one frame, prepared for ray tracing (everything in the camera frame, mm),
+// and the per-ray tracer shared by the renderer (radiance) and the ground truth (visibility).
+//
+// Surfaces, front to back: optional spectacle lens (two refracting spherical/flat surfaces in
+// a dark frame), eyelashes (thin curves on a shell just in front of the lids), skin: the face
+// (a plane face_depth_mm in front of the rotation centre) united with the lid surface (a sphere
+// about the rotation centre, lid_clearance_mm beyond the corneal apex) that has the palpebral
+// fissure cut out; behind the fissure the globe: sclera sphere united with the cornea sphere,
+// refraction at the cornea into index n, then the iris plane with the pupil aperture.
+// Shading: Lambertian near-IR from each LED (inverse square, cos^m emission cone) + ambient.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/eye/eye_geometry.h"
+#include "sim/eye/eye_types.h"
+#include "sim/eye/procedural_texture.h"
+
+namespace purkinje::sim {
+
+enum class Material : uint8_t {
+  kFace = 0,
+  kLid,
+  kSclera,
+  kIris,
+  kPupil,
+  kLimbus,   // seen through the cornea beyond the iris root
+  kCanthus,  // inside the fissure but off the globe (caruncle, deep canthus)
+  kFrame,    // spectacle frame
+};
+
+struct SceneLight {
+  std::string id;
+  Eigen::Vector3d position_mm = Eigen::Vector3d::Zero();  // camera frame
+  Eigen::Vector3d direction = Eigen::Vector3d(0, 0, 1);   // emission axis, camera frame
+  double intensity = 1;
+  double radius_mm = 1.5;
+  double cone_exponent = 1;           // cos^m, m from the half-intensity angle
+  std::array<float, 257> cone_lut{};  // cos^m sampled on cos in [0, 1]
+  double Cone(double cos_e) const {
+    if (cos_e <= 0) return 0;
+    const double x = cos_e * 256;
+    const int i = static_cast<int>(x);
+    if (i >= 256) return cone_lut[256];
+    const double t = x - i;
+    return (1 - t) * cone_lut[i] + t * cone_lut[i + 1];
+  }
+};
+
+/// A spherical (or flat, radius 0) refracting/reflecting surface of a spectacle lens.
+struct LensSurface {
+  Eigen::Vector3d vertex_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  // head +z in the camera frame
+  double radius_mm = 0;                             // signed, see SpectacleLens
+  Eigen::Vector3d center_mm = Eigen::Vector3d::Zero();
+  /// Hit of the ray o + t d with the surface cap around the vertex; nullopt on a miss.
+  std::optional<double> Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const;
+  Eigen::Vector3d Normal(const Eigen::Vector3d& p) const;  // unit, towards +axis
+};
+
+struct PreparedLens {
+  LensSurface front, back;  // front faces the camera
+  double n = 1.5;
+  double reflectance = 0.04;
+  Eigen::Vector3d center_mm = Eigen::Vector3d::Zero();
+  double half_width_mm = 25, half_height_mm = 17;
+  double frame_width_mm = 2.5;
+};
+
+struct Lash {
+  // Polyline root -> mid -> tip in lid coordinates (X, Y) (see EyeScene), width at the root
+  // (same units), and bounding box.
+  double x0, y0, x1, y1, x2, y2, width;
+  double min_x, max_x, min_y, max_y;
+};
+
+struct EyeScene {
+  EyePose pose;
+  std::vector<SceneLight> leds;
+  double light_scale = 1;  // normalisation: white Lambertian at focus distance -> 0.5
+  double ambient = 0.02;
+  double focal_px = 433;
+
+  // Head axes in the camera frame (with head slip) and lid coordinates: a point p maps to
+  // X = (p - c).hx / |p - c|, Y = -(p - c).hy / |p - c| (sines of the direction from the
+  // rotation centre c; Y up).
+  Eigen::Vector3d hx, hy, hz;
+  double lid_radius_mm = 13.8;
+  double canthus_x = 0.9;    // |X| of the canthi
+  double temporal_sign = 1;  // +1 if temporal is +X
+  double canthal_tilt = 0;   // Y rise of the temporal canthus
+  double lid_skew = 1;       // scales the nasal/temporal asymmetry of the margins
+  double skin_contrast = 1;
+  double lid_top = 0.3, lid_bottom = -0.4;  // signed Y of the margins at X = 0 above the line
+  double face_depth_mm = 5;
+
+  // Lashes on the shell of radius lash_radius_mm.
+  double lash_radius_mm = 15.3;
+  std::vector<Lash> lashes;
+  std::vector<std::vector<int>> lash_bins;  // by X
+  double lash_albedo = 0.08;
+  double lash_footprint = 0.002;  // lid-coordinate units per pixel at the lashes
+
+  // Anatomy.
+  double n_cornea = 1.3375;
+  double iris_radius_mm = 5.9;
+  double iris_albedo = 0.45, sclera_albedo = 0.75, skin_albedo = 0.6, pupil_albedo = 0.02;
+  double iris_contrast = 1;
+  bool mascara = false;
+  double posterior_lens_depth_mm = 7.2, posterior_lens_radius_mm = 6.0;
+  double posterior_lens_reflectance = 0.001;
+  std::optional<PreparedLens> lens;
+  std::shared_ptr<const EyeTextures> tex;
+
+  double UpperLidY(double X) const;
+  double LowerLidY(double X) const;
+};
+
+/// Builds the scene. Throws std::invalid_argument on unusable rig/anatomy/state.
+EyeScene PrepareEyeScene(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
+                         const EyeState& state, const RenderOptions& options);
+
+/// Result of tracing one camera ray.
+struct RayHit {
+  double radiance = 0;
+  Material material = Material::kFace;
+  double lash_coverage = 0;   // 0..1, eyelash opacity in front of the surface
+  bool through_lens = false;  // passed through the spectacle lens
+  bool on_cornea = false;     // entered the globe through the cornea
+};
+
+/// Traces the camera ray with direction `d` (camera frame, need not be unit) from the camera
+/// centre. When `shade` is false only the geometry (material, coverage) is computed.
+RayHit TraceRay(const EyeScene& scene, const Eigen::Vector3d& d, const RenderOptions& options,
+                bool shade = true);
+
+/// Diffuse irradiance term (normalised) at p with unit normal n, without ambient.
+double DiffuseLight(const EyeScene& scene, const Eigen::Vector3d& p, const Eigen::Vector3d& n);
+
+/// Ray after the spectacle lens (refracted through both surfaces), or the input ray when the
+/// scene has no lens or the ray misses it. `material_frame` is set when it hits the frame.
+struct LensPassage {
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero(), direction = Eigen::Vector3d::UnitZ();
+  bool through_lens = false;
+  bool frame = false;
+  bool valid = true;  // false on total internal reflection
+};
+LensPassage PassLens(const EyeScene& scene, const Eigen::Vector3d& origin,
+                     const Eigen::Vector3d& direction);
+/// The same for a ray leaving the eye (back surface first), e.g. a reflected glint ray.
+LensPassage PassLensOutward(const EyeScene& scene, const Eigen::Vector3d& origin,
+                            const Eigen::Vector3d& direction);
+
+}  // namespace purkinje::sim

@@ -1,0 +1,133 @@
+#include "sim/eye/procedural_texture.h"
+
+#include <cmath>
+
+namespace purkinje::sim {
+namespace {
+
+// Periodic value noise: lattice of `cells` x `cells` random values, smooth-step interpolated.
+class PeriodicNoise {
+ public:
+  PeriodicNoise(uint64_t seed, int cells_x, int cells_y) : nx_(cells_x), ny_(cells_y) {
+    lattice_.resize(static_cast<size_t>(nx_) * ny_);
+    uint64_t h = seed;
+    for (auto& l : lattice_) {
+      h = SplitMix64(h);
+      l = 2 * HashToUnit(h) - 1;
+    }
+  }
+  // x in [0, cells_x), y in [0, cells_y) (wrapped).
+  double operator()(double x, double y) const {
+    const double fx = std::floor(x), fy = std::floor(y);
+    const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
+    double tx = x - fx, ty = y - fy;
+    tx = tx * tx * (3 - 2 * tx);
+    ty = ty * ty * (3 - 2 * ty);
+    auto at = [&](int i, int j) {
+      i = ((i % nx_) + nx_) % nx_;
+      j = ((j % ny_) + ny_) % ny_;
+      return lattice_[j * nx_ + i];
+    };
+    const double a = at(ix, iy), b = at(ix + 1, iy), c = at(ix, iy + 1), d = at(ix + 1, iy + 1);
+    return (1 - ty) * ((1 - tx) * a + tx * b) + ty * ((1 - tx) * c + tx * d);
+  }
+
+ private:
+  int nx_, ny_;
+  std::vector<double> lattice_;
+};
+
+TileTexture MakeTile(uint64_t seed, int size, int base_cells, int octaves) {
+  TileTexture t;
+  t.size = size;
+  t.v.assign(static_cast<size_t>(size) * size, 0.f);
+  double amp = 1, norm = 0;
+  for (int o = 0; o < octaves; ++o) {
+    const int cells = base_cells << o;
+    PeriodicNoise n(SplitMix64(seed + 7919 * o), cells, cells);
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i)
+        t.v[j * size + i] +=
+            static_cast<float>(amp * n(i * double(cells) / size, j * double(cells) / size));
+    norm += amp;
+    amp *= 0.5;
+  }
+  for (auto& x : t.v) x = static_cast<float>(x / norm);
+  return t;
+}
+
+IrisTexture MakeIris(uint64_t seed) {
+  IrisTexture t;
+  t.n_rho = 64;
+  t.n_theta = 1024;
+  t.v.resize(static_cast<size_t>(t.n_rho) * t.n_theta);
+  // Radial fibres: noise with many cells around and few along rho, so streaks run radially.
+  PeriodicNoise fibres(SplitMix64(seed ^ 0x1111), 160, 6);
+  PeriodicNoise fibres2(SplitMix64(seed ^ 0x2222), 400, 10);
+  PeriodicNoise crypts(SplitMix64(seed ^ 0x3333), 36, 8);
+  PeriodicNoise collar(SplitMix64(seed ^ 0x4444), 24, 1);
+  for (int r = 0; r < t.n_rho; ++r) {
+    const double rho = (r + 0.5) / t.n_rho;
+    for (int a = 0; a < t.n_theta; ++a) {
+      const double s = double(a) / t.n_theta;
+      // A slow angular wiggle makes the fibres wavy rather than straight spokes.
+      const double wig = 0.6 * collar(s * 24, 0.5);
+      double v = 1.0 + 0.10 * fibres(s * 160 + 2 * wig, rho * 6) +
+                 0.06 * fibres2(s * 400 + 3 * wig, rho * 10);
+      // Crypts: darker patches in the mid iris.
+      const double c = crypts(s * 36, rho * 8);
+      if (c > 0.45 && rho > 0.2 && rho < 0.8) v -= 0.25 * (c - 0.45) / 0.55;
+      // Collarette: a brighter, wavy ring about a third of the way out.
+      const double rc = 0.33 + 0.05 * collar(s * 24, 0.2);
+      v += 0.10 * std::exp(-std::pow((rho - rc) / 0.05, 2));
+      // Pupillary ruff (dark rim) and limbal ring (iris root darker).
+      v *= 1 - 0.35 * std::exp(-rho / 0.04);
+      v *= 1 - 0.45 * std::pow(std::max(0.0, (rho - 0.82) / 0.18), 2);
+      t.v[r * t.n_theta + a] = static_cast<float>(v);
+    }
+  }
+  return t;
+}
+
+}  // namespace
+
+float TileTexture::Sample(double x, double y) const {
+  const double fx = std::floor(x), fy = std::floor(y);
+  const int mask = size - 1;
+  const int ix = static_cast<int>(fx) & mask, iy = static_cast<int>(fy) & mask;
+  const int jx = (ix + 1) & mask, jy = (iy + 1) & mask;
+  const float tx = static_cast<float>(x - fx), ty = static_cast<float>(y - fy);
+  const float a = v[iy * size + ix], b = v[iy * size + jx], c = v[jy * size + ix],
+              d = v[jy * size + jx];
+  return (1 - ty) * ((1 - tx) * a + tx * b) + ty * ((1 - tx) * c + tx * d);
+}
+
+float IrisTexture::Sample(double rho, double theta) const {
+  double r = rho * n_rho - 0.5;
+  if (r < 0) r = 0;
+  if (r > n_rho - 1) r = n_rho - 1;
+  double a = theta / (2 * M_PI) * n_theta;
+  a -= std::floor(a / n_theta) * n_theta;
+  const int r0 = static_cast<int>(r), r1 = std::min(r0 + 1, n_rho - 1);
+  const int a0 = static_cast<int>(a) % n_theta, a1 = (a0 + 1) % n_theta;
+  const float tr = static_cast<float>(r - r0), ta = static_cast<float>(a - std::floor(a));
+  const float* row0 = &v[r0 * n_theta];
+  const float* row1 = &v[r1 * n_theta];
+  return (1 - tr) * ((1 - ta) * row0[a0] + ta * row0[a1]) +
+         tr * ((1 - ta) * row1[a0] + ta * row1[a1]);
+}
+
+std::shared_ptr<const EyeTextures> GetEyeTextures(uint64_t seed) {
+  thread_local std::vector<std::pair<uint64_t, std::shared_ptr<const EyeTextures>>> cache;
+  for (const auto& [s, t] : cache)
+    if (s == seed) return t;
+  auto t = std::make_shared<EyeTextures>();
+  t->skin = MakeTile(SplitMix64(seed ^ 0xA5A5), 256, 4, 4);
+  t->detail = MakeTile(SplitMix64(seed ^ 0x5A5A), 256, 64, 2);
+  t->iris = MakeIris(seed);
+  if (cache.size() >= 4) cache.erase(cache.begin());
+  cache.emplace_back(seed, t);
+  return t;
+}
+
+}  // namespace purkinje::sim

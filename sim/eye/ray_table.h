@@ -1,0 +1,36 @@
+// Per-camera table of pixel-corner ray directions (undistorted normalised coordinates), so the
+// ray tracer never inverts the lens distortion per pixel. Tables are cached per thread, keyed
+// on the full intrinsics, so repeated renders with the same camera reuse them.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/camera/camera_model.h"
+
+namespace purkinje::sim {
+
+/// Undistorted normalised coordinates (x/z, y/z) of the (width+1) x (height+1) pixel corners:
+/// corner (i, j) is image point (i - 0.5, j - 0.5). Directions inside a pixel are bilinear
+/// interpolations of its four corners (exact without distortion, second order with it).
+struct RayTable {
+  CameraIntrinsics camera;
+  int stride = 0;        // width + 1
+  std::vector<float> x;  // (width+1) * (height+1)
+  std::vector<float> y;
+
+  /// Ray direction (x/z, y/z, 1) at fractional position (fu, fv) in [0,1]^2 inside pixel (u, v).
+  void Direction(int u, int v, double fu, double fv, double* dx, double* dy) const {
+    const int i = v * stride + u;
+    const double x00 = x[i], x10 = x[i + 1], x01 = x[i + stride], x11 = x[i + stride + 1];
+    const double y00 = y[i], y10 = y[i + 1], y01 = y[i + stride], y11 = y[i + stride + 1];
+    *dx = (1 - fv) * ((1 - fu) * x00 + fu * x10) + fv * ((1 - fu) * x01 + fu * x11);
+    *dy = (1 - fv) * ((1 - fu) * y00 + fu * y10) + fv * ((1 - fu) * y01 + fu * y11);
+  }
+};
+
+/// Returns the (cached) table for these intrinsics. Throws std::invalid_argument for an empty
+/// image or non-positive focal lengths.
+std::shared_ptr<const RayTable> GetRayTable(const CameraIntrinsics& camera);
+
+}  // namespace purkinje::sim
