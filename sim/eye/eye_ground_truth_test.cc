@@ -129,10 +129,19 @@ TEST(GroundTruth, FourthPurkinjeImageIsInsideThePupilAndFaint) {
   const GroundTruth gt = ComputeGroundTruth(s, rig.camera, 0, opt);
   ASSERT_FALSE(gt.truth.fourth_purkinje.empty());
   const Ellipse& e = gt.truth.pupil_ellipse;
+  int visible = 0;
   for (const GlintTruth& g : gt.truth.fourth_purkinje) {
     if (!g.visible) continue;
+    ++visible;
     EXPECT_LT((g.px - e.Center()).norm(), e.a);
+    // P4 lies on the other side of the pupil centre from P1 (it moves against it).
+    for (const GlintTruth& p1 : gt.truth.glints) {
+      if (p1.led + "@P4" == g.led) {
+        EXPECT_LT((g.px - e.Center()).dot(p1.px - e.Center()), 0) << g.led;
+      }
+    }
   }
+  EXPECT_GE(visible, 2);
   double p1 = 0, p4 = 0;
   for (const GlintDisc& d : gt.discs)
     (d.radiance > 0.2 ? p1 : p4) = std::max(d.radiance > 0.2 ? p1 : p4, d.radiance);

@@ -21,7 +21,7 @@ void MaybeWrite(const std::string& name, const cv::Mat& irr) {
   const char* dir = std::getenv("PURKINJE_EYE_PNG_DIR");
   if (!dir) return;
   cv::Mat u8;
-  irr.convertTo(u8, CV_8U, 255.0);
+  irr.convertTo(u8, CV_8U, 255.0 * 1.6);  // a typical sensor gain, for viewing
   cv::imwrite(std::string(dir) + "/" + name + ".png", u8);
 }
 

@@ -32,7 +32,11 @@ void AddLash(EyeScene& s, double x0, double y0, double x1, double y1, double x2,
   l.max_y = std::max({y0, y1, y2}) + width;
   const int idx = static_cast<int>(s.lashes.size());
   s.lashes.push_back(l);
-  for (int b = LashBin(l.min_x); b <= LashBin(l.max_x); ++b) s.lash_bins[b].push_back(idx);
+  for (int b = LashBin(l.min_x); b <= LashBin(l.max_x); ++b) {
+    s.lash_bins[b].push_back(idx);
+    s.lash_bin_min_y[b] = std::min(s.lash_bin_min_y[b], l.min_y);
+    s.lash_bin_max_y[b] = std::max(s.lash_bin_max_y[b], l.max_y);
+  }
 }
 
 // Distance from (px, py) to segment (ax, ay)-(bx, by), and the segment parameter.
@@ -51,7 +55,9 @@ double LashCoverage(const EyeScene& s, double X, double Y) {
   if (s.lashes.empty() || X < kLashBinMin || X > kLashBinMax) return 0;
   double transmit = 1;
   const double fp = s.lash_footprint;
-  for (int idx : s.lash_bins[LashBin(X)]) {
+  const int bin = LashBin(X);
+  if (Y < s.lash_bin_min_y[bin] || Y > s.lash_bin_max_y[bin]) return 0;
+  for (int idx : s.lash_bins[bin]) {
     const Lash& l = s.lashes[idx];
     if (X < l.min_x || X > l.max_x || Y < l.min_y || Y > l.max_y) continue;
     double t1, t2;
@@ -78,6 +84,41 @@ void LidCoordinates(const EyeScene& s, const Eigen::Vector3d& p, double* X, doub
   const double inv = 1 / r.norm();
   *X = r.dot(s.hx) * inv;
   *Y = -r.dot(s.hy) * inv;
+}
+
+// The skin around the eye: a paraboloid bowl z = z0 + k (x^2 + y^2) in head coordinates about
+// the rotation centre (the orbit: brow and cheek rise towards the camera), so that the lid
+// sphere sits in it without a silhouette. First crossing from the front, or nullopt.
+std::optional<double> IntersectFace(const EyeScene& s, const Eigen::Vector3d& o,
+                                    const Eigen::Vector3d& d) {
+  const Eigen::Vector3d r = o - s.pose.rotation_center_mm;
+  const double ox = r.dot(s.hx), oy = r.dot(s.hy), oz = r.dot(s.hz);
+  const double dx = d.dot(s.hx), dy = d.dot(s.hy), dz = d.dot(s.hz);
+  const double k = s.face_curvature;
+  const double A = k * (dx * dx + dy * dy);
+  const double B = 2 * k * (ox * dx + oy * dy) - dz;
+  const double C = k * (ox * ox + oy * oy) + s.face_depth_mm - oz;
+  if (std::abs(A) < 1e-15) {
+    if (std::abs(B) < 1e-15) return std::nullopt;
+    const double t = -C / B;
+    return t > 1e-9 ? std::optional<double>(t) : std::nullopt;
+  }
+  const double disc = B * B - 4 * A * C;
+  if (disc < 0) return std::nullopt;
+  const double sq = std::sqrt(disc);
+  // Numerically stable roots.
+  const double q = -0.5 * (B + (B >= 0 ? sq : -sq));
+  double t0 = q / A, t1 = q != 0 ? C / q : t0;
+  if (t0 > t1) std::swap(t0, t1);
+  if (t0 > 1e-9) return t0;
+  if (t1 > 1e-9) return t1;
+  return std::nullopt;
+}
+
+Eigen::Vector3d FaceNormal(const EyeScene& s, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d r = p - s.pose.rotation_center_mm;
+  const double k2 = 2 * s.face_curvature;
+  return (s.hz - k2 * r.dot(s.hx) * s.hx - k2 * r.dot(s.hy) * s.hy).normalized();
 }
 
 }  // namespace
@@ -182,6 +223,7 @@ EyeScene PrepareEyeScene(const EyeRig& rig, const EyeAnatomy& a, EyeSide side,
   s.lid_top = top + state.blink * (close - top);
   s.lid_bottom = bottom + state.blink * (close - bottom);
   s.face_depth_mm = a.face_depth_mm;
+  s.face_curvature = a.face_curvature_per_mm;
 
   s.n_cornea = a.cornea_refractive_index;
   s.iris_radius_mm = a.iris_radius_mm;
@@ -199,9 +241,17 @@ EyeScene PrepareEyeScene(const EyeRig& rig, const EyeAnatomy& a, EyeSide side,
   // Lashes (fixed per subject: from texture_seed).
   s.lash_radius_mm = s.lid_radius_mm + 1.5;
   s.lash_bins.assign(kLashBins, {});
+  s.lash_bin_min_y.assign(kLashBins, 1e30);
+  s.lash_bin_max_y.assign(kLashBins, -1e30);
   s.lash_albedo = a.mascara ? 0.015 : 0.08;
   const double dist_mm = std::max(1.0, s.pose.rotation_center_mm.norm() - s.lash_radius_mm);
   s.lash_footprint = dist_mm / s.focal_px / s.lash_radius_mm;
+  {
+    const double dist = s.pose.rotation_center_mm.norm();
+    const double sin_a = std::min(1.0, s.lash_radius_mm / dist);
+    // Camera inside the shell (cannot happen for a sane rig): disable the bounding test.
+    s.shell_cos2 = dist > s.lash_radius_mm ? 1 - sin_a * sin_a : -1;
+  }
   if (a.eyelash_density > 0) {
     uint64_t h = SplitMix64(a.texture_seed ^ 0x1A5E5ull);
     auto uni = [&]() {
@@ -222,7 +272,7 @@ EyeScene PrepareEyeScene(const EyeRig& rig, const EyeAnatomy& a, EyeSide side,
       const double x2 = x1 + 0.5 * len * std::sin(1.3 * phi), y2 = y1 - 0.5 * len * curl;
       AddLash(s, X, Y, x1, y1, x2, y2, width * (0.7 + 0.6 * uni()));
     }
-    const int n_lower = static_cast<int>(std::lround(28 * a.eyelash_density));
+    const int n_lower = static_cast<int>(std::lround(20 * a.eyelash_density));
     for (int i = 0; i < n_lower; ++i) {
       const double u = -0.75 + 1.5 * (i + uni()) / n_lower;
       const double X = u * s.canthus_x;
@@ -231,7 +281,7 @@ EyeScene PrepareEyeScene(const EyeRig& rig, const EyeAnatomy& a, EyeSide side,
       const double phi = u * 30 * kDegToRad + (uni() - 0.5) * 20 * kDegToRad;
       const double x1 = X + 0.5 * len * std::sin(phi), y1 = Y - 0.5 * len * std::cos(phi);
       const double x2 = x1 + 0.5 * len * std::sin(phi), y2 = y1 - 0.5 * len * std::cos(phi);
-      AddLash(s, X, Y, x1, y1, x2, y2, 0.6 * width * (0.7 + 0.6 * uni()));
+      AddLash(s, X, Y, x1, y1, x2, y2, 0.45 * width * (0.7 + 0.6 * uni()));
     }
   }
 
@@ -264,14 +314,14 @@ double DiffuseLight(const EyeScene& s, const Eigen::Vector3d& p, const Eigen::Ve
   double e = 0;
   for (const SceneLight& l : s.leds) {
     const Eigen::Vector3d v = l.position_mm - p;
-    const double d2 = v.squaredNorm();
-    const double inv = 1 / std::sqrt(d2);
-    const double cos_s = n.dot(v) * inv;
-    if (cos_s <= 0) continue;
+    const double nv = n.dot(v);
+    if (nv <= 0) continue;
+    const double inv = 1 / std::sqrt(v.squaredNorm());
     const double cos_e = -l.direction.dot(v) * inv;
-    e += l.intensity * l.Cone(cos_e) * cos_s / d2;
+    // I cone(cos_e) cos_s / d^2 with cos_s = nv / d.
+    e += l.intensity * l.Cone(cos_e) * nv * (inv * inv * inv);
   }
-  return e * s.light_scale / M_PI;
+  return e * s.light_scale * (1 / M_PI);
 }
 
 LensPassage PassLens(const EyeScene& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
@@ -348,8 +398,13 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
     if (pass.through_lens) lens_transmit = (1 - s.lens->reflectance) * (1 - s.lens->reflectance);
   }
   const Eigen::Vector3d& c = s.pose.rotation_center_mm;
-  const auto t_face = IntersectPlane(o, d, c + s.face_depth_mm * s.hz, s.hz);
-  const auto lid = IntersectSphereBoth(o, d, c, s.lid_radius_mm);
+  const auto t_face = IntersectFace(s, o, d);
+  // Bounding test: a ray from outside that misses the lash shell (which contains the lids,
+  // lashes and globe) can only see the face plane.
+  const double dc = d.dot(c - o);
+  const bool may_hit_eye = s.shell_cos2 < 0 || (dc > 0 && dc * dc > s.shell_cos2 * d.squaredNorm() *
+                                                                        (c - o).squaredNorm());
+  const auto lid = may_hit_eye ? IntersectSphereBoth(o, d, c, s.lid_radius_mm) : std::nullopt;
   double t_surface = t_face ? *t_face : 1e30;
   bool in_fissure = false;
   double X = 0, Y = 0, Yu = 0, Yl = 0;
@@ -365,7 +420,7 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
 
   // Eyelashes in front of whatever the ray hits.
   Eigen::Vector3d p_shell = Eigen::Vector3d::Zero();
-  if (!s.lashes.empty()) {
+  if (!s.lashes.empty() && may_hit_eye) {
     const auto shell = IntersectSphereBoth(o, d, c, s.lash_radius_mm);
     if (shell && shell->first > 0 && shell->first < t_surface) {
       double Xs, Ys;
@@ -385,8 +440,11 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
         // Blend the shading normal into the face plane's where the lid sphere meets it, so
         // the lids merge smoothly into the surrounding skin (no crease at the junction).
         const Eigen::Vector3d ns = (p_lid - c) / s.lid_radius_mm;
-        const double w = Smooth01(((p_lid - c).dot(s.hz) - s.face_depth_mm) / 4.0);
-        const Eigen::Vector3d n = ((1 - w) * s.hz + w * ns).normalized();
+        const Eigen::Vector3d r = p_lid - c;
+        const double rx = r.dot(s.hx), ry = r.dot(s.hy);
+        const double above = r.dot(s.hz) - s.face_depth_mm - s.face_curvature * (rx * rx + ry * ry);
+        const double w = Smooth01(above / 6.0);
+        const Eigen::Vector3d n = ((1 - w) * FaceNormal(s, p_lid) + w * ns).normalized();
         double albedo = s.skin_albedo;
         // Lid margins: lash line (upper) and wet margin (lower) are darker; mascara darker still.
         const double R = s.lid_radius_mm;
@@ -402,9 +460,7 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
       if (shade) {
         const Eigen::Vector3d p = o + *t_face * d;
         const Eigen::Vector3d r = p - c;
-        // The plane is a stand-in for the brow, cheek and nose: tilt its shading normal
-        // gently away from the eye so the orbit rim darkens with distance.
-        Eigen::Vector3d n = (s.hz + 0.012 * (r - r.dot(s.hz) * s.hz)).normalized();
+        const Eigen::Vector3d n = FaceNormal(s, p);
         const float tx = s.tex->skin.Sample(r.dot(s.hx) * 6.4, r.dot(s.hy) * 6.4);
         const float fine = s.tex->detail.Sample(r.dot(s.hx) * 12.8, r.dot(s.hy) * 12.8);
         const double albedo = s.skin_albedo * (1 + s.skin_contrast * (0.15 * tx + 0.04 * fine));
@@ -481,7 +537,7 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
         double albedo = s.sclera_albedo * (1 - 0.35 * std::exp(-dist_limbus / 0.8)) *
                         (1 - 0.06 * s.skin_contrast * std::max(0.0f, vessels));
         // Sclera dims towards the canthi (curving away, wet conjunctiva).
-        albedo *= 1 - 0.25 * Smooth01((std::abs(X) / s.canthus_x - 0.5) / 0.5);
+        albedo *= 1 - 0.15 * Smooth01((std::abs(X) / s.canthus_x - 0.6) / 0.4);
         radiance = albedo * (DiffuseLight(s, p, n) + s.ambient) * lid_shadow;
       }
     }

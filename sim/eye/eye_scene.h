@@ -3,7 +3,8 @@
 //
 // Surfaces, front to back: optional spectacle lens (two refracting spherical/flat surfaces in
 // a dark frame), eyelashes (thin curves on a shell just in front of the lids), skin: the face
-// (a plane face_depth_mm in front of the rotation centre) united with the lid surface (a sphere
+// (a paraboloid bowl face_depth_mm in front of the rotation centre, rising towards the camera
+// with face_curvature_per_mm) united with the lid surface (a sphere
 // about the rotation centre, lid_clearance_mm beyond the corneal apex) that has the palpebral
 // fissure cut out; behind the fissure the globe: sclera sphere united with the cornea sphere,
 // refraction at the cornea into index n, then the iris plane with the pupil aperture.
@@ -99,11 +100,14 @@ struct EyeScene {
   double skin_contrast = 1;
   double lid_top = 0.3, lid_bottom = -0.4;  // signed Y of the margins at X = 0 above the line
   double face_depth_mm = 5;
+  double face_curvature = 0.012;  // per mm
 
   // Lashes on the shell of radius lash_radius_mm.
   double lash_radius_mm = 15.3;
   std::vector<Lash> lashes;
   std::vector<std::vector<int>> lash_bins;  // by X
+  std::vector<double> lash_bin_min_y, lash_bin_max_y;
+  double shell_cos2 = -1;  // cos^2 of the lash shell's angular radius seen from the camera
   double lash_albedo = 0.08;
   double lash_footprint = 0.002;  // lid-coordinate units per pixel at the lashes
 

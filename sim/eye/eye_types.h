@@ -69,8 +69,9 @@ struct EyeAnatomy {
   double lid_upper_fraction = 0.45;           // part of the fissure above the eye centre
   double upper_lid_follow = 0.9;              // upper-lid travel per unit of gaze (vertical)
   double lower_lid_follow = 0.4;              // lower-lid travel per unit of gaze (vertical)
-  double palpebral_half_width_mm = 12.0;      // eye centre to canthus
-  double face_depth_mm = 6.5;                 // skin plane in front of the rotation centre
+  double palpebral_half_width_mm = 11.5;      // eye centre to canthus
+  double face_depth_mm = 4.0;                 // orbit skin in front of the rotation centre
+  double face_curvature_per_mm = 0.020;       // orbit bowl z = depth + k r^2 (brow, cheek)
   double canthal_tilt_mm = 1.0;               // temporal canthus higher than the nasal one
   double lid_shape_skew = 1.0;                // nasal/temporal asymmetry of the lid curves
   double skin_texture_contrast = 1.0;         // 0 uniform skin and sclera, 1 typical
