@@ -261,6 +261,46 @@ TEST(EyeRenderer, LidsCoverThePupilAndGlintsInBlinks) {
   EXPECT_DOUBLE_EQ(half.truth.blink, 0.55);
 }
 
+TEST(EyeRenderer, HardCasesGlassesExtremeGazeMascara) {
+  const EyeRig rig = V3Rig();
+  EyeAnatomy glasses = TypicalAnatomy();
+  SpectacleLens lens;
+  lens.back_radius_mm = 150;
+  lens.front_radius_mm = 250;
+  lens.vertex_distance_mm = 9;
+  glasses.spectacles = lens;
+  EyeState st;
+  st.gaze_yaw_deg = 4;
+  const EyeRender g = RenderEye(rig, glasses, EyeSide::kRight, st, RenderOptions{}, 5);
+  MaybeWrite("glasses", g.irradiance);
+  int bright = 0;
+  for (const GlintTruth& sg : g.truth.spurious_glints) {
+    if (!sg.visible) continue;
+    // A front-surface reflection (4 %) of an LED is far brighter than the diffuse scene.
+    if (sg.led.find("@lens_front") != std::string::npos) {
+      EXPECT_GT(g.irradiance.at<float>(int(std::lround(sg.px.y())), int(std::lround(sg.px.x()))),
+                0.5)
+          << sg.led;
+      ++bright;
+    }
+  }
+  EXPECT_GE(bright, 1);
+  for (const GlintTruth& cg : g.truth.glints) EXPECT_TRUE(cg.visible) << cg.led;
+
+  EyeAnatomy dark = TypicalAnatomy();
+  dark.mascara = true;
+  st.gaze_yaw_deg = 28;
+  st.gaze_pitch_deg = -18;
+  const EyeRender x = RenderEye(rig, dark, EyeSide::kLeft, st, RenderOptions{}, 5);
+  MaybeWrite("extreme_gaze_mascara", x.irradiance);
+  // Looking down and aside: the pupil moves off-centre and its image is foreshortened; the
+  // upper lid follows the gaze down but stays clear of the pupil.
+  EXPECT_GT((x.truth.pupil_center_px - Eigen::Vector2d(rig.camera.cx_px, rig.camera.cy_px)).norm(),
+            40);
+  EXPECT_LT(x.truth.pupil_ellipse.b / x.truth.pupil_ellipse.a, 0.92);
+  EXPECT_DOUBLE_EQ(x.truth.pupil_visible_fraction, 1.0);
+}
+
 TEST(EyeRenderer, RejectsUnusableInput) {
   EyeRig rig = V3Rig();
   RenderOptions opt;

@@ -353,6 +353,33 @@ LensPassage PassLens(const EyeScene& s, const Eigen::Vector3d& o, const Eigen::V
   return r;
 }
 
+bool RayMissesEyeRegion(const EyeScene& s, const Eigen::Vector3d& d) {
+  if (s.lens || s.shell_cos2 < 0) return false;
+  const Eigen::Vector3d& c = s.pose.rotation_center_mm;
+  const double dc = d.dot(c);
+  return !(dc > 0 && dc * dc > s.shell_cos2 * d.squaredNorm() * c.squaredNorm());
+}
+
+FaceSample FaceShading(const EyeScene& s, const Eigen::Vector3d& d) {
+  FaceSample f;
+  const auto t = IntersectFace(s, Eigen::Vector3d::Zero(), d);
+  if (!t) return f;
+  const Eigen::Vector3d p = *t * d;
+  const Eigen::Vector3d r = p - s.pose.rotation_center_mm;
+  f.hit = true;
+  f.light = DiffuseLight(s, p, FaceNormal(s, p)) + s.ambient;
+  f.x_mm = r.dot(s.hx);
+  f.y_mm = r.dot(s.hy);
+  return f;
+}
+
+double FaceRadiance(const EyeScene& s, const FaceSample& f) {
+  if (!f.hit) return 0;
+  const float tx = s.tex->skin.Sample(f.x_mm * 6.4, f.y_mm * 6.4);
+  const float fine = s.tex->detail.Sample(f.x_mm * 12.8, f.y_mm * 12.8);
+  return s.skin_albedo * (1 + s.skin_contrast * (0.15 * tx + 0.04 * fine)) * f.light;
+}
+
 LensPassage PassLensOutward(const EyeScene& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
   LensPassage r;
   r.origin = o;
@@ -401,9 +428,11 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
   const auto t_face = IntersectFace(s, o, d);
   // Bounding test: a ray from outside that misses the lash shell (which contains the lids,
   // lashes and globe) can only see the face plane.
+  // (Exact line-sphere test, valid from any ray origin, e.g. behind a spectacle lens.)
   const double dc = d.dot(c - o);
-  const bool may_hit_eye = s.shell_cos2 < 0 || (dc > 0 && dc * dc > s.shell_cos2 * d.squaredNorm() *
-                                                                        (c - o).squaredNorm());
+  const double d2 = d.squaredNorm(), oc2 = (c - o).squaredNorm();
+  const double R2 = s.lash_radius_mm * s.lash_radius_mm;
+  const bool may_hit_eye = oc2 <= R2 || (dc > 0 && oc2 - dc * dc / d2 < R2);
   const auto lid = may_hit_eye ? IntersectSphereBoth(o, d, c, s.lid_radius_mm) : std::nullopt;
   double t_surface = t_face ? *t_face : 1e30;
   bool in_fissure = false;
@@ -460,11 +489,12 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
       if (shade) {
         const Eigen::Vector3d p = o + *t_face * d;
         const Eigen::Vector3d r = p - c;
-        const Eigen::Vector3d n = FaceNormal(s, p);
-        const float tx = s.tex->skin.Sample(r.dot(s.hx) * 6.4, r.dot(s.hy) * 6.4);
-        const float fine = s.tex->detail.Sample(r.dot(s.hx) * 12.8, r.dot(s.hy) * 12.8);
-        const double albedo = s.skin_albedo * (1 + s.skin_contrast * (0.15 * tx + 0.04 * fine));
-        radiance = albedo * (DiffuseLight(s, p, n) + s.ambient);
+        FaceSample f;
+        f.hit = true;
+        f.light = DiffuseLight(s, p, FaceNormal(s, p)) + s.ambient;
+        f.x_mm = r.dot(s.hx);
+        f.y_mm = r.dot(s.hy);
+        radiance = FaceRadiance(s, f);
       }
     }
   } else {

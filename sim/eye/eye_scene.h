@@ -144,6 +144,19 @@ struct RayHit {
 RayHit TraceRay(const EyeScene& scene, const Eigen::Vector3d& d, const RenderOptions& options,
                 bool shade = true);
 
+/// Cheap skin shading: true when the camera ray `d` (no spectacles) cannot reach the lash
+/// shell, which contains lids, lashes and globe, so it can only see the face skin.
+bool RayMissesEyeRegion(const EyeScene& scene, const Eigen::Vector3d& d);
+/// Face skin seen along camera ray `d`: lighting (diffuse + ambient) and texture coordinates
+/// (head-frame x, y in mm). Both vary slowly, so the renderer may interpolate them between
+/// sparse samples and evaluate only the texture per pixel (FaceRadiance).
+struct FaceSample {
+  bool hit = false;
+  double light = 0, x_mm = 0, y_mm = 0;
+};
+FaceSample FaceShading(const EyeScene& scene, const Eigen::Vector3d& d);
+double FaceRadiance(const EyeScene& scene, const FaceSample& f);
+
 /// Diffuse irradiance term (normalised) at p with unit normal n, without ambient.
 double DiffuseLight(const EyeScene& scene, const Eigen::Vector3d& p, const Eigen::Vector3d& n);
 
