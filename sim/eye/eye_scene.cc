@@ -10,8 +10,12 @@ namespace purkinje::sim {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-constexpr int kLashBins = 128;
+constexpr int kLashBins = 512;
 constexpr double kLashBinMin = -1.2, kLashBinMax = 1.2;
+
+// exp(-x) for x >= 0, exactly 0 beyond x = 20 (where it is below 2e-9): skips libm in the
+// common far-from-the-edge case.
+double ExpNeg(double x) { return x > 20 ? 0.0 : std::exp(-x); }
 
 double Smooth01(double x) {
   x = std::clamp(x, 0.0, 1.0);
@@ -477,8 +481,8 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
         double albedo = s.skin_albedo;
         // Lid margins: lash line (upper) and wet margin (lower) are darker; mascara darker still.
         const double R = s.lid_radius_mm;
-        if (Y >= Yu) albedo *= 1 - (s.mascara ? 0.85 : 0.55) * std::exp(-(Y - Yu) * R / 0.6);
-        if (Y <= Yl) albedo *= 1 - (s.mascara ? 0.6 : 0.3) * std::exp(-(Yl - Y) * R / 0.5);
+        if (Y >= Yu) albedo *= 1 - (s.mascara ? 0.85 : 0.55) * ExpNeg((Y - Yu) * R / 0.6);
+        if (Y <= Yl) albedo *= 1 - (s.mascara ? 0.6 : 0.3) * ExpNeg((Yl - Y) * R / 0.5);
         const float tx = s.tex->skin.Sample(p_lid.dot(s.hx) * 6.4, p_lid.dot(s.hy) * 6.4);
         const float fine = s.tex->detail.Sample(p_lid.dot(s.hx) * 12.8, p_lid.dot(s.hy) * 12.8);
         albedo *= 1 + s.skin_contrast * (0.12 * tx + 0.04 * fine);
@@ -504,8 +508,8 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
     const auto tc = IntersectSphere(o, d, e.cornea_center_mm, e.cornea_radius_mm);
     const double R = s.lid_radius_mm;
     // Contact shadow of the lids on the globe.
-    const double lid_shadow = (1 - (s.mascara ? 0.6 : 0.45) * std::exp(-(Yu - Y) * R / 1.0)) *
-                              (1 - 0.2 * std::exp(-(Y - Yl) * R / 0.6));
+    const double lid_shadow = (1 - (s.mascara ? 0.6 : 0.45) * ExpNeg((Yu - Y) * R / 1.0)) *
+                              (1 - 0.2 * ExpNeg((Y - Yl) * R / 0.6));
     if (!te && !tc) {
       hit.material = Material::kCanthus;
       if (shade)
@@ -564,7 +568,7 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
             std::max(0.0, e.limbus_axial_mm - axial) * e.eyeball_radius_mm / e.limbus_radius_mm;
         const Eigen::Vector3d pe = e.R_cam_from_eye.transpose() * (p - c);
         const float vessels = s.tex->detail.Sample(pe.x() * 9 + 31, pe.y() * 9 + 17);
-        double albedo = s.sclera_albedo * (1 - 0.35 * std::exp(-dist_limbus / 0.8)) *
+        double albedo = s.sclera_albedo * (1 - 0.35 * ExpNeg(dist_limbus / 0.8)) *
                         (1 - 0.06 * s.skin_contrast * std::max(0.0f, vessels));
         // Sclera dims towards the canthi (curving away, wet conjunctiva).
         albedo *= 1 - 0.15 * Smooth01((std::abs(X) / s.canthus_x - 0.6) / 0.4);
