@@ -151,6 +151,7 @@ TEST(EyeRenderer, LeftEyeIsTheMirrorImageOfTheRightEye) {
 // Intensity-weighted centroid of the glint, with the background removed by rendering the same
 // frame without glints.
 TEST(EyeRenderer, ImagedGlintCentroidsMatchTruthWithinATenthOfAPixel) {
+  double max_err = 0;
   const EyeRig rig = V3Rig();
   const EyeAnatomy a = TypicalAnatomy();
   for (auto [yaw, pitch] : {std::pair{0.0, 0.0}, {12.0, 5.0}, {-15.0, -8.0}, {5.0, 12.0}}) {
@@ -173,6 +174,7 @@ TEST(EyeRenderer, ImagedGlintCentroidsMatchTruthWithinATenthOfAPixel) {
           s += x, su += x * u, sv += x * v;
         }
       ASSERT_GT(s, 0) << t.led;
+      max_err = std::max(max_err, (Eigen::Vector2d(su / s, sv / s) - t.px).norm());
       EXPECT_NEAR(su / s, t.px.x(), 0.1) << t.led << " gaze " << yaw << "," << pitch;
       EXPECT_NEAR(sv / s, t.px.y(), 0.1) << t.led << " gaze " << yaw << "," << pitch;
       // The disc's total energy is its exact area times its radiance (no clipping here).
@@ -180,6 +182,7 @@ TEST(EyeRenderer, ImagedGlintCentroidsMatchTruthWithinATenthOfAPixel) {
     }
     EXPECT_GE(checked, 2);
   }
+  std::cout << "glint centroid vs truth: max error " << max_err << " px\n";
 }
 
 // Pupil region from the rendered irradiance: per-pixel pupil coverage from the render and a
