@@ -1,0 +1,17 @@
+# Subject wearing spectacles: a -3 D meniscus lens (front +250 mm, back +125 mm radius,
+# n = 1.50). Both surfaces reflect the LEDs (about 4 % each, uncoated): spurious glints.
+extends: default.yaml
+name: glasses
+texture_seed: 2
+spectacles:
+  vertex_distance_mm: 12.0         # corneal apex to back surface
+  center_thickness_mm: 1.5
+  # Radii signed as in optics (positive: centre of curvature on the +z side of the surface):
+  # a meniscus bulging away from the eye has both centres on the eye's side (negative).
+  back_radius_mm: -125.0
+  front_radius_mm: -250.0
+  refractive_index: 1.50
+  reflectance: 0.04                # per surface, uncoated
+  half_width_mm: 25.0
+  half_height_mm: 17.0
+  center_offset_mm: [-3.0, 2.0, 0.0]  # lens optical centre slightly nasal and low

@@ -1,0 +1,8 @@
+# Narrow palpebral fissure (e.g. hooded or tired lids): the upper lid covers the top of the
+# pupil at primary gaze and more when looking down.
+extends: default.yaml
+name: narrow_lids
+texture_seed: 3
+lids:
+  aperture_mm: 6.5
+  eyelash_density: 1.4
