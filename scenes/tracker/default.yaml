@@ -55,6 +55,7 @@ glint:                       # A.3 (section 3.4.3)
   sort_angle_deg: 45         # eq 3.20, 3.23
   sort_distance_fraction: 0.70  # eq 3.19, 3.22: of the template distance
   frame_match_px: 6          # step 2b: match to the previous frame within this distance
+  max_candidates: 16         # brightest candidates kept for the template search (not in thesis)
 
 tracker:
   lost_frames_before_cascade: 5   # re-run the Haar cascade after this many lost frames

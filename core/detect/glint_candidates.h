@@ -1,0 +1,38 @@
+// Step 1 of glint detection (thesis 3.4.3): bright, small blobs near the pupil.
+//
+// Inside a ROI centred on the pupil the image is Gaussian-filtered and thresholded at
+// mu + k sigma of the ROI intensity, clamped to the configured range (eq 3.17). Each
+// 8-connected bright region whose pixel area lies strictly inside the area limits becomes a
+// candidate, located by its intensity-weighted centroid (sub-pixel, full-image pixels).
+#pragma once
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/detect/glint_params.h"
+
+namespace purkinje {
+
+struct GlintCandidate {
+  Eigen::Vector2d px{0, 0};  // intensity-weighted centroid, full-image pixels
+  double area_px2 = 0;       // pixel count of the thresholded region
+  double peak = 0;           // highest filtered intensity in the region (0..255)
+};
+
+struct GlintCandidateResult {
+  cv::Rect roi;                            // clipped to the image; empty if outside
+  double threshold = 0;                    // eq 3.17 after clamping
+  std::vector<GlintCandidate> candidates;  // brightest first, at most params.max_candidates
+  cv::Mat binary;                          // ROI-sized CV_8U threshold image (for --steps-out)
+};
+
+/// The glint ROI (params.roi_*) centred on `center_px`, clipped to an image of `size`.
+cv::Rect GlintRoi(const Eigen::Vector2d& center_px, const cv::Size& size, const GlintParams& p);
+
+/// Finds candidates in `gray` (CV_8U) inside GlintRoi(center_px). An empty ROI or an image
+/// that is not CV_8UC1 gives an empty candidate list (roi empty), never garbage.
+GlintCandidateResult FindGlintCandidates(const cv::Mat& gray, const Eigen::Vector2d& center_px,
+                                         const GlintParams& params);
+
+}  // namespace purkinje

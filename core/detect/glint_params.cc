@@ -1,0 +1,34 @@
+#include "core/detect/glint_params.h"
+
+#include <cmath>
+
+namespace purkinje {
+
+GlintParams LoadGlintParams(const ConfigNode& root) {
+  GlintParams p;
+  const ConfigNode roi = root["roi"]["glint_px"];
+  const std::vector<double> wh = roi.AsNumbers(2);
+  p.roi_width_px = static_cast<int>(std::lround(roi.Checked(wh[0], 4, 4096)));
+  p.roi_height_px = static_cast<int>(std::lround(roi.Checked(wh[1], 4, 4096)));
+
+  const ConfigNode g = root["glint"];
+  p.gaussian_sigma_px = g["gaussian_sigma_px"].Checked(g.Get<double>("gaussian_sigma_px"), 0, 20);
+  p.threshold_sigma = g["threshold_sigma"].Checked(g.Get<double>("threshold_sigma"), -10, 10);
+  const ConfigNode clamp = g["threshold_clamp"];
+  const std::vector<double> c = clamp.AsNumbers(2);
+  p.threshold_min = clamp.Checked(c[0], 0, 255);
+  p.threshold_max = clamp.Checked(c[1], p.threshold_min, 255);
+  p.min_area_px2 = g["min_area_px2"].Checked(g.Get<double>("min_area_px2"), 0, 1e6);
+  p.max_area_px2 = g["max_area_px2"].Checked(g.Get<double>("max_area_px2"), p.min_area_px2, 1e6);
+  if (g.Has("max_candidates")) {
+    p.max_candidates =
+        static_cast<int>(g["max_candidates"].Checked(g.Get<int>("max_candidates"), 2, 256));
+  }
+  p.sort_angle_deg = g["sort_angle_deg"].Checked(g.Get<double>("sort_angle_deg"), 0, 180);
+  p.sort_distance_fraction =
+      g["sort_distance_fraction"].Checked(g.Get<double>("sort_distance_fraction"), 0, 10);
+  p.frame_match_px = g["frame_match_px"].Checked(g.Get<double>("frame_match_px"), 0, 1000);
+  return p;
+}
+
+}  // namespace purkinje

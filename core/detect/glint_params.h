@@ -1,0 +1,30 @@
+// Parameters of the glint detector (thesis section 3.4.3, Appendix A.3), read from the
+// `glint` and `roi` sections of a tracker file such as scenes/tracker/default.yaml.
+#pragma once
+
+#include "core/config/yaml_config.h"
+
+namespace purkinje {
+
+struct GlintParams {
+  // Glint ROI (w, h) centred on the pupil. Appendix A says 100x50, the text 100x80: the
+  // default file resolves that slip in favour of the text (see the comment there).
+  int roi_width_px = 100;
+  int roi_height_px = 80;
+  double gaussian_sigma_px = 1.0;
+  double threshold_sigma = 1.5;  // thres = mu + k sigma (eq 3.17)
+  double threshold_min = 150;    // eq 3.17 clamp; eq 3.11's (200, 250) belongs to Starburst
+  double threshold_max = 250;
+  double min_area_px2 = 0;  // Appendix A.3: 0 < area < 60 (text: 5..100)
+  double max_area_px2 = 60;
+  int max_candidates = 16;               // brightest candidates kept for the template search
+  double sort_angle_deg = 45;            // eq 3.20, 3.23
+  double sort_distance_fraction = 0.70;  // eq 3.19, 3.22, of the template distance
+  double frame_match_px = 6;             // step 2b radius
+};
+
+/// Reads `glint` and `roi.glint_px` from a tracker config root. Throws ConfigError naming the
+/// file, line and field for a missing, malformed or out-of-range value.
+GlintParams LoadGlintParams(const ConfigNode& tracker_root);
+
+}  // namespace purkinje
