@@ -12,16 +12,23 @@ roi:
 gradient:                    # A.2.1, Timm & Barth gradient pupil centre (eq 3.2-3.10)
   scale: 0.25                # sub-sampling factor a (eq 3.10)
   step_count: 10             # number of exponential step sizes (eq 3.8)
-  min_step_log10: 0.001      # smallest step 10^0.001 px
-  max_step_log10: 0.5        # largest step 10^0.5 px
+  min_step_log10: 0.001      # smallest step 10^0.001 px (sub-sampled px, along the unit ascent direction)
+  max_step_log10: 0.5        # largest step 10^0.5 px (sub-sampled px)
   gradient_threshold_sigma: -0.3   # thres_g = mu_g + k sigma_g, k = -0.3 (eq 3.9)
   convergence_px: 1.0        # stop when the centre moves less than this
   max_iterations: 50
+  # Beyond the thesis: in search mode start the ascent at the dense objective maximum (on the
+  # sub-sampled grid) rather than the ROI centre. Step sizes are along the unit ascent
+  # direction, in sub-sampled pixels (see core/detect/gradient_pupil_center.cc).
+  search_mode_dense_start: true
 
 starburst:                   # A.2.2 (section 3.4.2 step 3)
   ray_count: 140
   max_ray_length_px: 100     # used when no previous pupil is known
-  ray_length_factor: 1.5     # x previous major axis (see Appendix A vs text; issue 3 uses axis)
+  # x previous major axis (full axis). Appendix A says "1.5 x previous pupil radius", the text
+  # "1.5 times the length of the major axis"; the radius would cut rays inside a pupil seen
+  # obliquely after a dilation, so we follow the text.
+  ray_length_factor: 1.5
   candidates_per_ray: 2
   drop_top_fraction: 0.10    # drop feature points in the top/bottom 10 % (eyelids)
   drop_bottom_fraction: 0.10
@@ -31,20 +38,28 @@ starburst:                   # A.2.2 (section 3.4.2 step 3)
   canny_high: 40
   glint_threshold_sigma: 1.5 # thres_glint = mu + 1.5 sigma (eq 3.11)
   glint_threshold_clamp: [200, 250]  # eq 3.11
+  glint_dilate_px: 2         # grow the glint mask so the glint's rim edges are removed too
+  # Beyond the thesis: sub-pixel edge points (gradient maximum along the ray, parabolic fit).
+  subpixel_refinement: true
 
 ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   iterations: 200
   early_stop_inlier_fraction: 0.90
   inlier_error_px: 3.0
   max_center_jump_px: 30     # early rejection: centre within this of the last pupil
-  min_axis_px: 10            # early rejection: plausible size
-  max_area_fraction_of_roi: 0.5
+  min_axis_px: 10            # early rejection: full minor axis (2b) >= this, px
+  max_area_fraction_of_roi: 0.5  # ... and area < half the ROI (thesis: 4800 px of 120x80)
   intensity_refinement: false  # the optional intensity-based inlier refinement (fig 3.20)
+  # Mean-intensity region of that refinement relative to the ellipse area; 1 = literal
+  # "within the ellipse" (see core/detect/ransac_ellipse.h for why 2).
+  refinement_area_scale: 2.0
+  final_refits: 2            # refits of the best ellipse on its own inliers
   seed: 1
 
 baseline:                    # the initial threshold algorithm (3.4.1)
   dark_fraction: 0.05        # fraction of pixels set to black by the histogram threshold
   min_area_px: 50
+  refinement_area_scale: 2.0 # as ransac.refinement_area_scale, for the mean-intensity step
 
 glint:                       # A.3 (section 3.4.3)
   gaussian_sigma_px: 1.0
