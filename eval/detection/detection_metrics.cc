@@ -14,7 +14,9 @@ const nlohmann::json& Require(const nlohmann::json& j, const char* key) {
   return j.at(key);
 }
 
-Eigen::Vector2d Vec2(const nlohmann::json& j) { return {j.at(0).get<double>(), j.at(1).get<double>()}; }
+Eigen::Vector2d Vec2(const nlohmann::json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>()};
+}
 
 Ellipse ParseEllipse(const nlohmann::json& j) {
   return Ellipse{j.at("cx").get<double>(), j.at("cy").get<double>(), j.at("a").get<double>(),
@@ -32,7 +34,8 @@ DetectionTruth ParseDetectionTruth(const nlohmann::json& j) {
   t.blink = Require(j, "blink").get<double>();
   t.pupil_visible_fraction = j.value("pupil_visible_fraction", 1.0);
   for (const auto& g : Require(j, "glints"))
-    t.glints.push_back({g.at("led").get<std::string>(), Vec2(g.at("px")), g.at("visible").get<bool>()});
+    t.glints.push_back(
+        {g.at("led").get<std::string>(), Vec2(g.at("px")), g.at("visible").get<bool>()});
   return t;
 }
 
@@ -46,7 +49,8 @@ DetectionResult ParseDetectionResult(const nlohmann::json& j) {
   if (j.contains("pupil_ellipse") && !j["pupil_ellipse"].is_null())
     r.pupil_ellipse = ParseEllipse(j["pupil_ellipse"]);
   if (j.contains("glints"))
-    for (const auto& g : j["glints"]) r.glints.push_back({g.at("led").get<std::string>(), Vec2(g.at("px"))});
+    for (const auto& g : j["glints"])
+      r.glints.push_back({g.at("led").get<std::string>(), Vec2(g.at("px"))});
   r.ms = j.value("ms", 0.0);
   return r;
 }
@@ -93,7 +97,8 @@ DetectionMetrics ComputeDetectionMetrics(const std::vector<DetectionTruth>& trut
           da.push_back(std::abs(d->pupil_ellipse->a - t.pupil_ellipse.a));
           db.push_back(std::abs(d->pupil_ellipse->b - t.pupil_ellipse.b));
           if (t.pupil_ellipse.a > 1.1 * t.pupil_ellipse.b)
-            dang.push_back(AxisAngleDifferenceDeg(d->pupil_ellipse->angle_deg, t.pupil_ellipse.angle_deg));
+            dang.push_back(
+                AxisAngleDifferenceDeg(d->pupil_ellipse->angle_deg, t.pupil_ellipse.angle_deg));
         }
       }
     }
@@ -123,10 +128,12 @@ DetectionMetrics ComputeDetectionMetrics(const std::vector<DetectionTruth>& trut
   m.major_axis_error_median_px = Percentile(da, 50);
   m.minor_axis_error_median_px = Percentile(db, 50);
   m.angle_error_median_deg = Percentile(dang, 50);
-  m.glint_identification_rate = m.glints_visible ? double(m.glints_identified) / m.glints_visible : 0;
+  m.glint_identification_rate =
+      m.glints_visible ? double(m.glints_identified) / m.glints_visible : 0;
   m.glint_error_median_px = Percentile(gerr, 50);
   m.glint_error_p95_px = Percentile(gerr, 95);
-  m.blink_false_detection_rate = m.blink_frames ? double(m.blink_false_detections) / m.blink_frames : 0;
+  m.blink_false_detection_rate =
+      m.blink_frames ? double(m.blink_false_detections) / m.blink_frames : 0;
   m.ms_median = Percentile(ms, 50);
   return m;
 }

@@ -74,11 +74,11 @@ struct DetectionMetricsOptions {
 
 /// Figures for one set of frames (one condition, or all of them).
 struct DetectionMetrics {
-  int frames = 0;                 // all frames
-  int pupil_frames = 0;           // frames where the pupil is visible
-  int pupil_detected = 0;         // ... and the detector reported one
+  int frames = 0;          // all frames
+  int pupil_frames = 0;    // frames where the pupil is visible
+  int pupil_detected = 0;  // ... and the detector reported one
   double pupil_error_median_px = 0, pupil_error_p95_px = 0, pupil_error_mean_px = 0;
-  double pupil_to_3d_center_median_px = 0;  // vs the refracted 3D centre (see header)
+  double pupil_to_3d_center_median_px = 0;            // vs the refracted 3D centre (see header)
   std::map<double, double> detection_rate_within_px;  // threshold -> fraction of pupil_frames
   double major_axis_error_median_px = 0, minor_axis_error_median_px = 0;
   double angle_error_median_deg = 0;  // only ellipses with a/b > 1.1
