@@ -251,7 +251,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
     WritePng((fs::path(opt.out_dir) / "contact_sheet.png").string(),
              MakeContactSheet(sheet_tiles, so));
     so.draw_overlay = true;
-    so.title += " | truth: pupil ellipse (green), centre (red), glints (cyan; hidden: yellow)";
+    so.title += "\ntruth: pupil ellipse (green), centre (red), glints (cyan; hidden: yellow)";
     WritePng((fs::path(opt.out_dir) / "contact_sheet_truth.png").string(),
              MakeContactSheet(sheet_tiles, so));
   }

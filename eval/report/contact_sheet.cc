@@ -65,14 +65,20 @@ cv::Mat MakeContactSheet(const std::vector<ContactSheetTile>& tiles,
   }
   const int cols = std::min<int>(opt.columns, static_cast<int>(tiles.size()));
   const int rows = static_cast<int>((tiles.size() + cols - 1) / cols);
-  const int title_h = opt.title.empty() ? 0 : 26;
+  std::vector<std::string> title_lines;
+  for (size_t b = 0; !opt.title.empty() && b <= opt.title.size();) {
+    const size_t e = std::min(opt.title.find('\n', b), opt.title.size());
+    title_lines.push_back(opt.title.substr(b, e - b));
+    b = e + 1;
+  }
+  const int title_h = 22 * static_cast<int>(title_lines.size()) + (title_lines.empty() ? 0 : 4);
   const int cell_w = opt.tile_width_px + opt.spacing_px;
   const int cell_h = tile_h + kCaptionHeightPx + opt.spacing_px;
   cv::Mat sheet(title_h + rows * cell_h + opt.spacing_px, cols * cell_w + opt.spacing_px, CV_8UC3,
                 cv::Scalar(40, 40, 40));
-  if (!opt.title.empty())
-    cv::putText(sheet, opt.title, cv::Point(opt.spacing_px + 2, 18), kFont, 0.55,
-                cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  for (size_t i = 0; i < title_lines.size(); ++i)
+    cv::putText(sheet, title_lines[i], cv::Point(opt.spacing_px + 2, 18 + 22 * static_cast<int>(i)),
+                kFont, 0.55, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   for (size_t i = 0; i < tiles.size(); ++i) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
     const int x0 = opt.spacing_px + c * cell_w, y0 = title_h + opt.spacing_px + r * cell_h;

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The main job (called by scripts/main.sh after installing and building): renders a short
+# hardware-version-3 stereo sequence of the built-in trajectory (20 frames, both eyes) into
+# reports/main/ -- 8-bit images, 12-bit raw images, truth.jsonl and contact sheets -- and
+# prints a one-line summary. Takes well under a minute.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=reports/main
+rm -rf "$out"
+mkdir -p "$out"
+build/bin/purkinje render --scene scenes/hardware/v3.yaml --subject scenes/subjects/default.yaml \
+  --frames 20 --eye both --seed 1 --out "$out" | tee "$out/summary.txt"
+lines=$(wc -l < "$out/truth.jsonl")
+echo "[main_job] $lines truth records, images and contact_sheet.png in $out/"
