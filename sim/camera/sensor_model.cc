@@ -12,6 +12,8 @@ namespace purkinje::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Mean electrons above which shot noise is drawn as a Gaussian (see ExposeSensor).
+constexpr double kGaussianShotNoiseAbove = 64.0;
 
 // Random numbers from std::mt19937_64 (its output sequence is fixed by the C++ standard) with
 // our own transforms, so the same seed gives the same bytes with any standard library.
@@ -119,6 +121,7 @@ SensorImage ExposeSensor(const cv::Mat& irradiance, const SensorSettings& s, uin
   out.raw.create(irradiance.size(), CV_16UC1);
   out.image.create(irradiance.size(), CV_8UC1);
   Rng rng(MixSeed(seed, 0x5e4503ULL));
+  const double read_var = m.read_noise_electrons * m.read_noise_electrons;
   for (int r = 0; r < irradiance.rows; ++r) {
     const float* in = irradiance.ptr<float>(r);
     uint16_t* raw = out.raw.ptr<uint16_t>(r);
@@ -131,7 +134,14 @@ SensorImage ExposeSensor(const cv::Mat& irradiance, const SensorSettings& s, uin
       }
       double e = e_in * e_per_unit;
       if (m.noise) {
-        e = static_cast<double>(rng.Poisson(e)) + m.read_noise_electrons * rng.Normal();
+        if (e < kGaussianShotNoiseAbove) {
+          e = static_cast<double>(rng.Poisson(e)) + m.read_noise_electrons * rng.Normal();
+        } else {
+          // Shot + read noise as one Gaussian of the same variance: at >= 64 e- the Poisson's
+          // skewness (1/sqrt(mu) <= 0.125) is negligible next to 8-12 bit quantisation, and one
+          // draw is ~4x faster than an exact Poisson plus a normal.
+          e += std::sqrt(e + read_var) * rng.Normal();
+        }
         e = std::max(e, 0.0);  // the ADC offset is removed; no negative charge
       }
       bool saturated = false;

@@ -8,7 +8,9 @@
 //   2. photo-electrons: mean e = E * sensitivity * pitch^2 * exposure / N^2 (the image-side
 //      irradiance of a lens scales with 1/N^2; a pixel collects over its area);
 //   3. noise: Poisson shot noise on e, then Gaussian read noise (seeded, deterministic);
-//      the pixel clips at the full well;
+//      above 64 e- shot and read noise are drawn together as one Gaussian of variance
+//      e + read^2 (same variance, skewness below 0.125 ignored); the pixel clips at the
+//      full well;
 //   4. gain and quantisation: v = e * gain / full_well (1 = full scale);
 //      raw = round(v * (2^raw_bits - 1)) clipped (CV_16U), 8-bit = round(v * 255) (CV_8U).
 // With noise off and no blur the output is the exact rounding of the mean signal.
