@@ -163,30 +163,41 @@ std::optional<GradientCenterResult> GradientPupilCenter(
   GradientCenterResult out;
   out.gradient_count = static_cast<int>(f.x.size());
   double fc = Objective(f, c.x(), c.y());
-  for (int it = 0; it < p.max_iterations; ++it) {
-    out.iterations = it + 1;
-    const Eigen::Vector2d g = ObjectiveGradient(f, c.x(), c.y());
-    const double gn = g.norm();
-    if (!(gn > 0)) break;
-    const Eigen::Vector2d dir = g / gn;
-    // The candidate with the greatest f(c) becomes c_0; staying put is a candidate too, so the
-    // ascent is monotone and ends when no step improves (a move of 0 < convergence_px).
-    Eigen::Vector2d best_c = c;
-    double best_f = fc;
-    for (const double s : steps) {
-      Eigen::Vector2d cand = c + s * dir;
-      cand = {std::clamp(cand.x(), 0.0, max_x), std::clamp(cand.y(), 0.0, max_y)};
-      const double fv = Objective(f, cand.x(), cand.y());
-      if (fv > best_f) {
-        best_f = fv;
-        best_c = cand;
+  // One ascent (eq 3.8) with the steps scaled by `factor`; returns false when out of iterations.
+  auto ascend = [&](double factor) {
+    for (;;) {
+      if (out.iterations >= p.max_iterations) return false;
+      ++out.iterations;
+      const Eigen::Vector2d g = ObjectiveGradient(f, c.x(), c.y());
+      const double gn = g.norm();
+      if (!(gn > 0)) return true;
+      const Eigen::Vector2d dir = g / gn;
+      // The candidate with the greatest f(c) becomes c_0; staying put is a candidate too, so
+      // the ascent is monotone and ends when no step improves (a move of 0 < convergence_px).
+      Eigen::Vector2d best_c = c;
+      double best_f = fc;
+      for (const double s : steps) {
+        Eigen::Vector2d cand = c + factor * s * dir;
+        cand = {std::clamp(cand.x(), 0.0, max_x), std::clamp(cand.y(), 0.0, max_y)};
+        const double fv = Objective(f, cand.x(), cand.y());
+        if (fv > best_f) {
+          best_f = fv;
+          best_c = cand;
+        }
       }
+      const double moved = (best_c - c).norm();
+      c = best_c;
+      fc = best_f;
+      if (moved < factor * p.convergence_px) return true;
     }
-    const double moved = (best_c - c).norm();
-    c = best_c;
-    fc = best_f;
-    if (moved < p.convergence_px) break;
-  }
+  };
+  // The thesis' ascent ends within about one sub-sampled pixel (1/scale input px) of the
+  // maximum. Beyond the thesis, continue with the steps halved until the largest is below
+  // refine_to_step_px, which brings the rough centre to ~1 input px for little cost.
+  double factor = 1.0;
+  const double largest = steps.empty() ? 0.0 : steps.back();
+  while (ascend(factor) && p.refine_to_step_px > 0 && largest * factor / 2 >= p.refine_to_step_px)
+    factor /= 2;
   out.center_px = ToInput(f, c.x(), c.y());
   out.objective = fc;
   return out;

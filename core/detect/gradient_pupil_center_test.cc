@@ -24,8 +24,8 @@ TEST(GradientPupilCenter, FindsDarkDiscFromOffsetStart) {
   const cv::Mat roi = DiscRoi(63.3, 41.8, 16, 1.0, 3);
   const auto r = GradientPupilCenter(roi, Eigen::Vector2d(52, 35), GradientParams{});
   ASSERT_TRUE(r);
-  EXPECT_NEAR(r->center_px.x(), 63.3, 1.5);
-  EXPECT_NEAR(r->center_px.y(), 41.8, 1.5);
+  EXPECT_NEAR(r->center_px.x(), 63.3, 1.0) << r->center_px.transpose();
+  EXPECT_NEAR(r->center_px.y(), 41.8, 1.0) << r->center_px.transpose();
   EXPECT_GT(r->iterations, 1);
   EXPECT_GT(r->gradient_count, 0);
 }
@@ -34,7 +34,7 @@ TEST(GradientPupilCenter, SearchModeDenseStart) {
   const cv::Mat roi = DiscRoi(30.2, 50.6, 13, 1.0, 4);
   const auto r = GradientPupilCenter(roi, std::nullopt, GradientParams{});
   ASSERT_TRUE(r);
-  EXPECT_LT((r->center_px - Eigen::Vector2d(30.2, 50.6)).norm(), 1.5);
+  EXPECT_LT((r->center_px - Eigen::Vector2d(30.2, 50.6)).norm(), 1.0);
 }
 
 TEST(GradientPupilCenter, RobustToNoise) {

@@ -67,6 +67,7 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
     g.convergence_px = Num(s, "convergence_px", 1e-6, 100);
     g.max_iterations = Int(s, "max_iterations", 1, 10000);
     g.search_mode_dense_start = BoolOr(s, "search_mode_dense_start", g.search_mode_dense_start);
+    g.refine_to_step_px = NumOr(s, "refine_to_step_px", g.refine_to_step_px, 0, 100);
   }
   {
     const ConfigNode s = root["starburst"];

@@ -29,6 +29,9 @@ struct GradientParams {
   // Beyond the thesis: in search mode (no previous pupil) start the ascent at the maximum of the
   // dense objective on the sub-sampled grid instead of the ROI centre.
   bool search_mode_dense_start = true;
+  // Beyond the thesis: after the ascent converges, repeat it with the steps halved until the
+  // largest step is below this (sub-sampled px); 0 = the thesis' ascent only.
+  double refine_to_step_px = 0.125;
 };
 
 /// A.2.2 Starburst edge points (section 3.4.2 step 3).

@@ -21,6 +21,9 @@ gradient:                    # A.2.1, Timm & Barth gradient pupil centre (eq 3.2
   # sub-sampled grid) rather than the ROI centre. Step sizes are along the unit ascent
   # direction, in sub-sampled pixels (see core/detect/gradient_pupil_center.cc).
   search_mode_dense_start: true
+  # Beyond the thesis: after convergence, repeat the ascent with halved steps until the largest
+  # is below this (sub-sampled px), for a ~1 px rough centre; 0 = thesis ascent only.
+  refine_to_step_px: 0.125
 
 starburst:                   # A.2.2 (section 3.4.2 step 3)
   ray_count: 140

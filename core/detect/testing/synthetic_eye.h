@@ -20,7 +20,7 @@ struct SyntheticEyeSpec {
   Ellipse pupil{320, 240, 22, 19, 30};  // truth, px
   Eigen::Vector2d iris_center_px{322, 241};
   double iris_radius_px = 58;
-  double pupil_level = 30, iris_level = 105, sclera_level = 175, skin_level = 150;  // grey
+  double pupil_level = 25, iris_level = 110, sclera_level = 160, skin_level = 140;  // grey
   std::vector<Eigen::Vector2d> glints_px;  // centres of round glints
   double glint_radius_px = 2.5;
   double glint_level = 252;

@@ -1,0 +1,175 @@
+#include "core/detect/starburst.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+namespace purkinje {
+namespace {
+
+float Bilinear(const cv::Mat& m, double x, double y) {
+  // Caller guarantees 0 <= x <= cols-1, 0 <= y <= rows-1.
+  const int x0 = std::min(static_cast<int>(x), m.cols - 2);
+  const int y0 = std::min(static_cast<int>(y), m.rows - 2);
+  const float ax = static_cast<float>(x - x0), ay = static_cast<float>(y - y0);
+  const float* r0 = m.ptr<float>(y0);
+  const float* r1 = m.ptr<float>(y0 + 1);
+  return (1 - ay) * ((1 - ax) * r0[x0] + ax * r0[x0 + 1]) +
+         ay * ((1 - ax) * r1[x0] + ax * r1[x0 + 1]);
+}
+
+bool Inside(const cv::Mat& m, const Eigen::Vector2d& p) {
+  return p.x() >= 0 && p.y() >= 0 && p.x() <= m.cols - 1 && p.y() <= m.rows - 1;
+}
+
+struct Candidate {
+  double r = 0;
+  double step = 0;
+};
+
+}  // namespace
+
+std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
+                                                   const Eigen::Vector2d& center_px,
+                                                   const std::optional<double>& prev_major_px,
+                                                   const cv::Mat& glint_mask,
+                                                   const StarburstParams& p) {
+  if (gray8.empty() || gray8.type() != CV_8UC1 || gray8.cols < 3 || gray8.rows < 3)
+    return std::nullopt;
+  if (!Inside(gray8, center_px)) return std::nullopt;
+  if (!glint_mask.empty() && (glint_mask.size() != gray8.size() || glint_mask.type() != CV_8UC1))
+    return std::nullopt;
+
+  StarburstResult out;
+  // Noise reduction (fig 3.17): the open removes bright specks smaller than the kernel (glints,
+  // eyelash highlights) and leaves a convex dark pupil unchanged; then a Gaussian.
+  cv::Mat opened = gray8;
+  if (p.open_kernel_px > 1) {
+    const cv::Mat k =
+        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(p.open_kernel_px, p.open_kernel_px));
+    cv::morphologyEx(gray8, opened, cv::MORPH_OPEN, k);
+  }
+  cv::Mat filtered_f;
+  opened.convertTo(filtered_f, CV_32F);
+  if (p.gaussian_sigma_px > 0)
+    cv::GaussianBlur(filtered_f, filtered_f, cv::Size(0, 0), p.gaussian_sigma_px);
+  filtered_f.convertTo(out.filtered, CV_8U);
+  cv::Canny(out.filtered, out.edges, p.canny_low, p.canny_high);
+
+  // eq 3.11: thres_glint = mu_im + k sigma_im, clamped to the configured range.
+  cv::Scalar mu, sigma;
+  cv::meanStdDev(gray8, mu, sigma);
+  out.glint_threshold = std::clamp(mu[0] + p.glint_threshold_sigma * sigma[0],
+                                   p.glint_threshold_min, p.glint_threshold_max);
+  cv::Mat mask;
+  cv::threshold(gray8, mask, out.glint_threshold, 255, cv::THRESH_BINARY);
+  if (!glint_mask.empty()) cv::bitwise_or(mask, glint_mask != 0, mask);
+  if (p.glint_dilate_px > 0) {
+    const int k = 2 * p.glint_dilate_px + 1;
+    cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+  }
+  out.edges.setTo(0, mask);
+
+  cv::Sobel(filtered_f, out.gradient_x, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(filtered_f, out.gradient_y, CV_32F, 0, 1, 3, 1.0 / 8);
+
+  out.ray_length_px = prev_major_px && *prev_major_px > 0 ? p.ray_length_factor * *prev_major_px
+                                                          : p.max_ray_length_px;
+  const int max_r = static_cast<int>(std::floor(out.ray_length_px));
+  std::vector<StarburstPoint> points;
+  for (int k = 0; k < p.ray_count; ++k) {
+    const double th = 2 * std::numbers::pi * k / p.ray_count;
+    const Eigen::Vector2d dir(std::cos(th), std::sin(th));
+    std::vector<Candidate> cands;
+    int last_r = -10;
+    cv::Point last_pix(-1, -1), ray_pix(-1, -1);
+    int r = 1;
+    for (; r <= max_r; ++r) {
+      const Eigen::Vector2d x = center_px + r * dir;
+      const Eigen::Vector2d xp = center_px + (r + 1) * dir, xm = center_px + (r - 1) * dir;
+      if (!Inside(gray8, xp)) break;
+      const cv::Point pix(static_cast<int>(std::lround(x.x())),
+                          static_cast<int>(std::lround(x.y())));
+      const cv::Point prev = ray_pix;
+      ray_pix = pix;
+      // An 8-connected Canny edge can pass between two diagonal ray pixels; on a diagonal move
+      // also test the two pixels beside the move.
+      bool hit = out.edges.at<std::uint8_t>(pix) != 0;
+      if (!hit && prev.x >= 0 && prev.x != pix.x && prev.y != pix.y)
+        hit =
+            out.edges.at<std::uint8_t>(prev.y, pix.x) || out.edges.at<std::uint8_t>(pix.y, prev.x);
+      if (!hit) continue;
+      // One crossing of a 1-px Canny edge can light up two consecutive samples of a slanted
+      // ray; count a crossing once.
+      if (pix == last_pix || r - last_r < 2) continue;
+      // Positive intensity step x_{r+1} - x_{r-1} > 0: dark inside, brighter outside.
+      const double step =
+          Bilinear(filtered_f, xp.x(), xp.y()) - Bilinear(filtered_f, xm.x(), xm.y());
+      if (step <= 0) continue;
+      cands.push_back({static_cast<double>(r), step});
+      out.candidates_px.push_back(x);
+      last_r = r;
+      last_pix = pix;
+      if (static_cast<int>(cands.size()) >= p.candidates_per_ray) break;
+    }
+    out.ray_ends_px.push_back(center_px + std::min(r, max_r) * dir);
+    if (cands.empty()) continue;
+    const Candidate best =
+        *std::max_element(cands.begin(), cands.end(),
+                          [](const Candidate& a, const Candidate& b) { return a.step < b.step; });
+    double r_sub = best.r;
+    if (p.subpixel_refinement) {
+      // Beyond the thesis: move to the maximum of the directional derivative along the ray
+      // (central differences of the filtered image, sampled every px within +-2 px) and refine
+      // it by a parabola through the maximum and its neighbours.
+      auto deriv = [&](double t) {
+        const Eigen::Vector2d a = center_px + (t + 1) * dir, b = center_px + (t - 1) * dir;
+        if (t - 1 < 0 || !Inside(gray8, a) || !Inside(gray8, b)) return -1e9;
+        return 0.5 * (Bilinear(filtered_f, a.x(), a.y()) - Bilinear(filtered_f, b.x(), b.y()));
+      };
+      double best_t = best.r, best_d = deriv(best.r);
+      for (int dt = -2; dt <= 2; ++dt) {
+        const double d = deriv(best.r + dt);
+        if (d > best_d) {
+          best_d = d;
+          best_t = best.r + dt;
+        }
+      }
+      const double dm = deriv(best_t - 1), dp = deriv(best_t + 1);
+      const double denom = dm - 2 * best_d + dp;
+      if (dm > -1e8 && dp > -1e8 && denom < 0) {
+        const double off = 0.5 * (dm - dp) / denom;
+        r_sub = best_t + std::clamp(off, -0.5, 0.5);
+      } else {
+        r_sub = best_t;
+      }
+    }
+    StarburstPoint sp;
+    sp.position_px = center_px + r_sub * dir;
+    sp.step = best.step;
+    sp.ray = k;
+    sp.gradient = {Bilinear(out.gradient_x, sp.position_px.x(), sp.position_px.y()),
+                   Bilinear(out.gradient_y, sp.position_px.x(), sp.position_px.y())};
+    points.push_back(sp);
+  }
+
+  // Drop the top and bottom shares of the feature points (smallest and largest image row),
+  // where the eyelids cut the pupil (fig 3.19).
+  std::vector<size_t> order(points.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return points[a].position_px.y() < points[b].position_px.y();
+  });
+  const size_t n = order.size();
+  const size_t top = static_cast<size_t>(std::floor(n * p.drop_top_fraction));
+  const size_t bottom = static_cast<size_t>(std::floor(n * p.drop_bottom_fraction));
+  if (top + bottom < n) {
+    std::vector<size_t> kept(order.begin() + top, order.end() - bottom);
+    std::sort(kept.begin(), kept.end());  // back to ray order
+    for (const size_t i : kept) out.points.push_back(points[i]);
+  }
+  return out;
+}
+
+}  // namespace purkinje
