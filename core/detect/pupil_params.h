@@ -69,6 +69,9 @@ struct RansacParams {
   // ransac_ellipse.h for why 2 is the default).
   double refinement_area_scale = 2.0;
   int final_refits = 2;  // refits of the best model on its inliers
+  // Confidence: inlier share x min(1, mean normal image gradient of the inliers / this
+  // (grey levels per px)); a weak, low-contrast "pupil" is less trustworthy.
+  double confidence_full_gradient = 10;
   unsigned long long seed = 1;
 };
 

@@ -44,11 +44,13 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
   StarburstResult out;
   // Noise reduction (fig 3.17): the open removes bright specks smaller than the kernel (glints,
   // eyelash highlights) and leaves a convex dark pupil unchanged; then a Gaussian.
-  cv::Mat opened = gray8;
+  cv::Mat opened;  // never aliases gray8: the caller's image stays untouched
   if (p.open_kernel_px > 1) {
     const cv::Mat k =
         cv::getStructuringElement(cv::MORPH_RECT, cv::Size(p.open_kernel_px, p.open_kernel_px));
     cv::morphologyEx(gray8, opened, cv::MORPH_OPEN, k);
+  } else {
+    opened = gray8;
   }
   cv::Mat filtered_f;
   opened.convertTo(filtered_f, CV_32F);

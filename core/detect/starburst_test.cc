@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <opencv2/core.hpp>
 
 #include "core/detect/testing/synthetic_eye.h"
 
@@ -128,6 +129,20 @@ TEST(Starburst, RayLengthFollowsPreviousMajorAxis) {
   const auto s = FindStarburstPoints(img, {60, 60}, 8.0, cv::Mat(), StarburstParams{});
   ASSERT_TRUE(s);
   EXPECT_TRUE(s->points.empty());
+}
+
+TEST(Starburst, LeavesTheInputUntouched) {
+  const cv::Mat img = RenderSyntheticEye(DiscSpec(), 8);
+  const cv::Mat copy = img.clone();
+  // A view into a larger image, as the detector passes its fine ROI.
+  cv::Mat big(200, 200, CV_8UC1, cv::Scalar(90));
+  img.copyTo(big(cv::Rect(40, 30, 120, 120)));
+  const cv::Mat big_copy = big.clone();
+  ASSERT_TRUE(FindStarburstPoints(img, {60, 60}, std::nullopt, cv::Mat(), StarburstParams{}));
+  ASSERT_TRUE(FindStarburstPoints(big(cv::Rect(40, 30, 120, 120)), {60, 60}, std::nullopt,
+                                  cv::Mat(), StarburstParams{}));
+  EXPECT_EQ(cv::norm(img, copy, cv::NORM_INF), 0);
+  EXPECT_EQ(cv::norm(big, big_copy, cv::NORM_INF), 0);
 }
 
 TEST(Starburst, RejectsBadInput) {

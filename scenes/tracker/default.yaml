@@ -57,6 +57,8 @@ ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   # "within the ellipse" (see core/detect/ransac_ellipse.h for why 2).
   refinement_area_scale: 2.0
   final_refits: 2            # refits of the best ellipse on its own inliers
+  # confidence = inlier share x min(1, mean inlier normal gradient / this, grey levels/px)
+  confidence_full_gradient: 10
   seed: 1
 
 baseline:                    # the initial threshold algorithm (3.4.1)

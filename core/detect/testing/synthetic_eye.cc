@@ -22,26 +22,37 @@ cv::Mat RenderSyntheticEye(const SyntheticEyeSpec& s, std::uint64_t seed) {
   const Eigen::Matrix<double, 6, 1> qp = s.pupil.Conic();
   auto level_at = [&](double x, double y) {
     double v = s.sclera_level;
-    if (std::hypot(x - s.iris_center_px.x(), y - s.iris_center_px.y()) < s.iris_radius_px)
-      v = s.iris_level;
-    if (EllipseDistance(qp, x, y) < 0) v = s.pupil_level;
-    for (const auto& g : s.glints_px)
-      if (std::hypot(x - g.x(), y - g.y()) < s.glint_radius_px) v = s.glint_level;
+    const double ix = x - s.iris_center_px.x(), iy = y - s.iris_center_px.y();
+    if (ix * ix + iy * iy < s.iris_radius_px * s.iris_radius_px) v = s.iris_level;
+    if (qp[0] * x * x + qp[1] * x * y + qp[2] * y * y + qp[3] * x + qp[4] * y + qp[5] < 0)
+      v = s.pupil_level;
+    for (const auto& g : s.glints_px) {
+      const double gx = x - g.x(), gy = y - g.y();
+      if (gx * gx + gy * gy < s.glint_radius_px * s.glint_radius_px) v = s.glint_level;
+    }
     if (s.upper_lid_apex_y_px) {
       const double dx = x - s.pupil.cx;
       if (y < *s.upper_lid_apex_y_px + s.lid_curvature_per_px * dx * dx) v = s.skin_level;
     }
     return v;
   };
-  // Distance from (x, y) to the nearest boundary, to decide where to supersample.
+  // Whether (x, y) is within ~1 px of a boundary, where the pixel is supersampled.
+  auto ring = [](double d2, double r, double m) {
+    const double lo = std::max(0.0, r - m);
+    return d2 > lo * lo && d2 < (r + m) * (r + m);
+  };
   auto near_boundary = [&](double x, double y) {
     const double m = 1.0;  // a pixel's half-diagonal is 0.71
-    if (std::abs(std::hypot(x - s.iris_center_px.x(), y - s.iris_center_px.y()) -
-                 s.iris_radius_px) < m)
+    const double ix = x - s.iris_center_px.x(), iy = y - s.iris_center_px.y();
+    if (ring(ix * ix + iy * iy, s.iris_radius_px, m)) return true;
+    const double px = x - s.pupil.cx, py = y - s.pupil.cy;
+    if (std::abs(px) < s.pupil.a + 2 && std::abs(py) < s.pupil.a + 2 &&
+        std::abs(EllipseDistance(qp, x, y)) < m * 1.2)
       return true;
-    if (std::abs(EllipseDistance(qp, x, y)) < m * 1.2) return true;
-    for (const auto& g : s.glints_px)
-      if (std::abs(std::hypot(x - g.x(), y - g.y()) - s.glint_radius_px) < m) return true;
+    for (const auto& g : s.glints_px) {
+      const double gx = x - g.x(), gy = y - g.y();
+      if (ring(gx * gx + gy * gy, s.glint_radius_px, m)) return true;
+    }
     if (s.upper_lid_apex_y_px) {
       const double dx = x - s.pupil.cx;
       const double lid = *s.upper_lid_apex_y_px + s.lid_curvature_per_px * dx * dx;
