@@ -63,8 +63,9 @@ std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(const cv::
   if (debug) debug->fine_roi = fine;
   const Eigen::Vector2d fine_off = Offset(fine);
   const cv::Mat fine_mask = glint_mask.empty() ? cv::Mat() : glint_mask(fine);
-  const std::optional<StarburstResult> sb = FindStarburstPoints(
-      gray8(fine), rough_px - fine_off, prior.major_axis_px, fine_mask, params_.starburst);
+  const std::optional<StarburstResult> sb =
+      FindStarburstPoints(gray8(fine), rough_px - fine_off, prior.major_axis_px, fine_mask,
+                          params_.starburst, debug != nullptr);
   const auto t2 = Clock::now();
   if (!sb) return std::nullopt;
   if (debug) {

@@ -34,7 +34,7 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
                                                    const Eigen::Vector2d& center_px,
                                                    const std::optional<double>& prev_major_px,
                                                    const cv::Mat& glint_mask,
-                                                   const StarburstParams& p) {
+                                                   const StarburstParams& p, bool keep_images) {
   if (gray8.empty() || gray8.type() != CV_8UC1 || gray8.cols < 3 || gray8.rows < 3)
     return std::nullopt;
   if (!Inside(gray8, center_px)) return std::nullopt;
@@ -42,39 +42,54 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
     return std::nullopt;
 
   StarburstResult out;
+  // Per-thread scratch images, reused across calls: allocating and freeing ~0.3 MB per frame
+  // makes glibc trim and re-fault the heap, which cost more than the whole stage (measured
+  // 1.5 ms vs 0.2 ms CPU per call). They never leave this function; results are copies.
+  thread_local struct { cv::Mat opened, filtered_f, filtered8, edges, mask, user_mask; } ws;
   // Noise reduction (fig 3.17): the open removes bright specks smaller than the kernel (glints,
   // eyelash highlights) and leaves a convex dark pupil unchanged; then a Gaussian.
-  cv::Mat opened;  // never aliases gray8: the caller's image stays untouched
+  const cv::Mat* opened = &gray8;  // never written: the caller's image stays untouched
   if (p.open_kernel_px > 1) {
     const cv::Mat k =
         cv::getStructuringElement(cv::MORPH_RECT, cv::Size(p.open_kernel_px, p.open_kernel_px));
-    cv::morphologyEx(gray8, opened, cv::MORPH_OPEN, k);
-  } else {
-    opened = gray8;
+    cv::morphologyEx(gray8, ws.opened, cv::MORPH_OPEN, k);
+    opened = &ws.opened;
   }
-  cv::Mat filtered_f;
-  opened.convertTo(filtered_f, CV_32F);
+  opened->convertTo(ws.filtered_f, CV_32F);
   if (p.gaussian_sigma_px > 0)
-    cv::GaussianBlur(filtered_f, filtered_f, cv::Size(0, 0), p.gaussian_sigma_px);
-  filtered_f.convertTo(out.filtered, CV_8U);
-  cv::Canny(out.filtered, out.edges, p.canny_low, p.canny_high);
+    cv::GaussianBlur(ws.filtered_f, ws.filtered_f, cv::Size(0, 0), p.gaussian_sigma_px);
+  const cv::Mat& filtered_f = ws.filtered_f;
+  filtered_f.convertTo(ws.filtered8, CV_8U);
+  cv::Canny(ws.filtered8, ws.edges, p.canny_low, p.canny_high);
 
   // eq 3.11: thres_glint = mu_im + k sigma_im, clamped to the configured range.
   cv::Scalar mu, sigma;
   cv::meanStdDev(gray8, mu, sigma);
   out.glint_threshold = std::clamp(mu[0] + p.glint_threshold_sigma * sigma[0],
                                    p.glint_threshold_min, p.glint_threshold_max);
-  cv::Mat mask;
-  cv::threshold(gray8, mask, out.glint_threshold, 255, cv::THRESH_BINARY);
-  if (!glint_mask.empty()) cv::bitwise_or(mask, glint_mask != 0, mask);
+  cv::threshold(gray8, ws.mask, out.glint_threshold, 255, cv::THRESH_BINARY);
+  if (!glint_mask.empty()) {
+    cv::compare(glint_mask, 0, ws.user_mask, cv::CMP_NE);
+    cv::bitwise_or(ws.mask, ws.user_mask, ws.mask);
+  }
   if (p.glint_dilate_px > 0) {
     const int k = 2 * p.glint_dilate_px + 1;
-    cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
+    cv::dilate(ws.mask, ws.mask, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k)));
   }
-  out.edges.setTo(0, mask);
-
-  cv::Sobel(filtered_f, out.gradient_x, CV_32F, 1, 0, 3, 1.0 / 8);
-  cv::Sobel(filtered_f, out.gradient_y, CV_32F, 0, 1, 3, 1.0 / 8);
+  ws.edges.setTo(0, ws.mask);
+  const cv::Mat& edges = ws.edges;
+  if (keep_images) {
+    out.filtered = ws.filtered8.clone();
+    out.edges = ws.edges.clone();
+  }
+  // Image gradient at a point: central differences of the filtered image (bilinear).
+  auto gradient_at = [&](const Eigen::Vector2d& q) {
+    const double x0 = std::max(q.x() - 1, 0.0), x1 = std::min(q.x() + 1, gray8.cols - 1.0);
+    const double y0 = std::max(q.y() - 1, 0.0), y1 = std::min(q.y() + 1, gray8.rows - 1.0);
+    return Eigen::Vector2d(
+        (Bilinear(filtered_f, x1, q.y()) - Bilinear(filtered_f, x0, q.y())) / (x1 - x0),
+        (Bilinear(filtered_f, q.x(), y1) - Bilinear(filtered_f, q.x(), y0)) / (y1 - y0));
+  };
 
   out.ray_length_px = prev_major_px && *prev_major_px > 0 ? p.ray_length_factor * *prev_major_px
                                                           : p.max_ray_length_px;
@@ -97,10 +112,9 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
       ray_pix = pix;
       // An 8-connected Canny edge can pass between two diagonal ray pixels; on a diagonal move
       // also test the two pixels beside the move.
-      bool hit = out.edges.at<std::uint8_t>(pix) != 0;
+      bool hit = edges.at<std::uint8_t>(pix) != 0;
       if (!hit && prev.x >= 0 && prev.x != pix.x && prev.y != pix.y)
-        hit =
-            out.edges.at<std::uint8_t>(prev.y, pix.x) || out.edges.at<std::uint8_t>(pix.y, prev.x);
+        hit = edges.at<std::uint8_t>(prev.y, pix.x) || edges.at<std::uint8_t>(pix.y, prev.x);
       if (!hit) continue;
       // One crossing of a 1-px Canny edge can light up two consecutive samples of a slanted
       // ray; count a crossing once.
@@ -151,8 +165,7 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
     sp.position_px = center_px + r_sub * dir;
     sp.step = best.step;
     sp.ray = k;
-    sp.gradient = {Bilinear(out.gradient_x, sp.position_px.x(), sp.position_px.y()),
-                   Bilinear(out.gradient_y, sp.position_px.x(), sp.position_px.y())};
+    sp.gradient = gradient_at(sp.position_px);
     points.push_back(sp);
   }
 

@@ -20,9 +20,10 @@ namespace purkinje {
 
 struct StarburstPoint {
   Eigen::Vector2d position_px{0, 0};  // sub-pixel edge point (input-image px)
-  Eigen::Vector2d gradient{0, 0};     // filtered-image gradient there (grey levels / px)
-  double step = 0;                    // intensity difference x_{r+1} - x_{r-1} that selected it
-  int ray = 0;                        // ray index 0..ray_count-1
+  Eigen::Vector2d gradient{
+      0, 0};        // filtered-image gradient there (central differences, grey levels / px)
+  double step = 0;  // intensity difference x_{r+1} - x_{r-1} that selected it
+  int ray = 0;      // ray index 0..ray_count-1
 };
 
 struct StarburstResult {
@@ -30,19 +31,19 @@ struct StarburstResult {
   std::vector<Eigen::Vector2d> candidates_px;  // every candidate found (before selection)
   std::vector<Eigen::Vector2d> ray_ends_px;
   double ray_length_px = 0;
-  double glint_threshold = 0;      // eq 3.11 after the clamp
-  cv::Mat filtered;                // CV_8U, opened + Gaussian
-  cv::Mat edges;                   // CV_8U, Canny after glint removal
-  cv::Mat gradient_x, gradient_y;  // CV_32F Sobel of `filtered` (for RANSAC)
+  double glint_threshold = 0;  // eq 3.11 after the clamp
+  cv::Mat filtered;            // CV_8U, opened + Gaussian (only with keep_images)
+  cv::Mat edges;               // CV_8U, Canny after glint removal (only with keep_images)
 };
 
 /// `gray8` CV_8UC1 (typically the fine ROI); `center_px` the rough centre in it;
 /// `previous_major_axis_px` the full major axis of the last pupil (ray length = factor x it);
 /// `glint_mask` empty or CV_8UC1 of gray8's size, nonzero = glint, added to the eq 3.11 mask.
+/// `keep_images`: return copies of the filtered and edge images (debug views).
 /// Returns nullopt for an empty/non-8-bit image, a centre outside it or a mask of the wrong size.
 std::optional<StarburstResult> FindStarburstPoints(
     const cv::Mat& gray8, const Eigen::Vector2d& center_px,
     const std::optional<double>& previous_major_axis_px, const cv::Mat& glint_mask,
-    const StarburstParams& params);
+    const StarburstParams& params, bool keep_images = true);
 
 }  // namespace purkinje
