@@ -118,8 +118,8 @@ TEST(PupilDetector, FinalToleratesUpperEyelid) {
   const auto d =
       MakePupilDetector("final", p)->Detect(img, RoughRoi(s.pupil.Center(), p), prior, cv::Mat());
   ASSERT_TRUE(d);
-  // Lid points within the 3 px inlier band near the chord ends pull the fit (known bias).
-  EXPECT_LT((d->center_px - s.pupil.Center()).norm(), 1.5);
+  // Lid points near the chord ends pull the fit; the 1 px polish band sheds most of them.
+  EXPECT_LT((d->center_px - s.pupil.Center()).norm(), 0.5);
 }
 
 TEST(PupilDetector, FinalIsDeterministic) {

@@ -101,6 +101,7 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
     r.intensity_refinement = s.Get<bool>("intensity_refinement");
     r.refinement_area_scale = NumOr(s, "refinement_area_scale", r.refinement_area_scale, 1.0, 10.0);
     r.final_refits = IntOr(s, "final_refits", r.final_refits, 0, 100);
+    r.polish_inlier_error_px = NumOr(s, "polish_inlier_error_px", r.polish_inlier_error_px, 0, 100);
     r.confidence_full_gradient =
         NumOr(s, "confidence_full_gradient", r.confidence_full_gradient, 1e-3, 1e4);
     const ConfigNode seed = s["seed"];

@@ -68,7 +68,13 @@ struct RansacParams {
   // relative to the candidate ellipse (1 = the thesis' literal "within the ellipse"; see
   // ransac_ellipse.h for why 2 is the default).
   double refinement_area_scale = 2.0;
-  int final_refits = 2;  // refits of the best model on its inliers
+  // Beyond the thesis: polish the winner by refitting on its inliers `final_refits` times,
+  // re-selecting them within `polish_inlier_error_px` (0 = inlier_error_px) but the last time,
+  // which reports the inliers within inlier_error_px. The tighter band sheds eyelid points at
+  // the ends of an occluding lid's chord (measured: lid over the top 5 px of a 39 px pupil,
+  // centre error 1.12 px -> 0.36 px).
+  int final_refits = 5;
+  double polish_inlier_error_px = 1.0;
   // Confidence: inlier share x min(1, mean normal image gradient of the inliers / this
   // (grey levels per px)); a weak, low-contrast "pupil" is less trustworthy.
   double confidence_full_gradient = 10;
@@ -77,7 +83,7 @@ struct RansacParams {
 
 /// The initial threshold algorithm (3.4.1).
 struct BaselineParams {
-  double dark_fraction = 0.05;  // share of ROI pixels set to black by the histogram threshold
+  double dark_fraction = 0.10;  // share of ROI pixels set to black by the histogram threshold
   double min_area_px = 50;      // smaller contours are ignored
   double refinement_area_scale = 2.0;  // as RansacParams::refinement_area_scale
 };

@@ -34,7 +34,7 @@ TEST(PupilParams, LoadsAppendixADefaults) {
   EXPECT_DOUBLE_EQ(p.ransac.inlier_error_px, 3.0);
   EXPECT_DOUBLE_EQ(p.ransac.max_center_jump_px, 30);
   EXPECT_FALSE(p.ransac.intensity_refinement);
-  EXPECT_DOUBLE_EQ(p.baseline.dark_fraction, 0.05);
+  EXPECT_DOUBLE_EQ(p.baseline.dark_fraction, 0.10);
 }
 
 std::string ErrorFor(const std::string& from, const std::string& to) {

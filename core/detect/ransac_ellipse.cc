@@ -178,11 +178,15 @@ std::optional<RansacResult> FitEllipseRansac(const RansacInput& in, const Ransac
   if (!best) return std::nullopt;
   best->iterations = it;
   best->early_stopped = stopped;
-  // Polish the winner on its own inliers (least squares over all of them).
+  // Polish the winner: refit on its inliers, re-select them with the (possibly tighter)
+  // polish band, repeat.
+  const double polish_px =
+      p.polish_inlier_error_px > 0 ? p.polish_inlier_error_px : p.inlier_error_px;
   for (int k = 0; k < p.final_refits; ++k) {
     const std::optional<Ellipse> e = FitIndices(pts, best->inliers);
     if (!e || !Plausible(*e, in, p)) break;
-    std::vector<int> idx = Inliers(MakeModel(*e), pts, p.inlier_error_px);
+    std::vector<int> idx =
+        Inliers(MakeModel(*e), pts, k + 1 < p.final_refits ? polish_px : p.inlier_error_px);
     if (idx.size() < 5) break;
     best->ellipse = *e;
     best->inliers = std::move(idx);

@@ -56,13 +56,21 @@ ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   # Mean-intensity region of that refinement relative to the ellipse area; 1 = literal
   # "within the ellipse" (see core/detect/ransac_ellipse.h for why 2).
   refinement_area_scale: 2.0
-  final_refits: 2            # refits of the best ellipse on its own inliers
+  # Beyond the thesis: refit the winner on its inliers this many times, re-selecting them within
+  # polish_inlier_error_px (all but the last refit); sheds eyelid points at a lid chord's ends.
+  final_refits: 5
+  polish_inlier_error_px: 1.0
   # confidence = inlier share x min(1, mean inlier normal gradient / this, grey levels/px)
   confidence_full_gradient: 10
   seed: 1
 
 baseline:                    # the initial threshold algorithm (3.4.1)
-  dark_fraction: 0.05        # fraction of pixels set to black by the histogram threshold
+  # Fraction of ROI pixels set to black by the histogram threshold. The thesis gives no value
+  # (its point is that none works for every user and camera). 0.05 of the 120x80 ROI is smaller
+  # than a 24 px pupil, so the blob was a noise-speckled part of the pupil and the refinement
+  # could not recover (5 of 8 synthetic benchmark frames, pupils 36-57 px across, lost); 0.10
+  # finds all 8. Still one preset: too large a share merges dark shadows (see the tests).
+  dark_fraction: 0.10
   min_area_px: 50
   refinement_area_scale: 2.0 # as ransac.refinement_area_scale, for the mean-intensity step
 
