@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "core/detect/testing/synthetic_eye.h"
 #include "core/detect/threshold_pupil_detector.h"
@@ -134,6 +135,105 @@ TEST(PupilDetector, FinalIsDeterministic) {
   EXPECT_EQ(a->ellipse.cx, b->ellipse.cx);
   EXPECT_EQ(a->ellipse.b, b->ellipse.b);
   EXPECT_EQ(a->inliers, b->inliers);
+}
+
+TEST(PupilDetector, SweepMeetsTheSyntheticAccuracyGoal) {
+  // 40 random pupils (size 24-60 px across, eccentricity, angle, sub-pixel position) with
+  // glints and noise, on small frames to keep the test fast; tracking and search mode.
+  // Goal of issue 3 on clean frames: median <= 0.25 px, 95th percentile <= 1 px.
+  const PupilParams p = Defaults();
+  const auto final_det = MakePupilDetector("final", p);
+  const auto base_det = MakePupilDetector("baseline", p);
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> final_err, base_err;
+  for (int k = 0; k < 40; ++k) {
+    SyntheticEyeSpec s = TypicalEyeSpec(110 + 40 * u(rng), 90 + 20 * u(rng));
+    s.image_px = {256, 192};
+    s.pupil.a = 12 + 18 * u(rng);
+    s.pupil.b = s.pupil.a * (0.6 + 0.4 * u(rng));
+    s.pupil.angle_deg = 180 * u(rng);
+    s.iris_radius_px = std::max(2.4 * s.pupil.a, 50.0);
+    s.noise_sigma = 2 + 4 * u(rng);
+    const cv::Mat img = RenderSyntheticEye(s, 500 + k);
+    PupilPrior prior;
+    cv::Rect roi;
+    if (k % 2 == 0) {
+      prior.center_px = s.pupil.Center() + Eigen::Vector2d(3 * u(rng) - 1.5, 3 * u(rng) - 1.5);
+      prior.major_axis_px = 2 * s.pupil.a * (0.9 + 0.2 * u(rng));
+      roi = CenteredRoi(*prior.center_px, p.roi.rough_px, img.size());
+    } else {
+      roi = CenteredRoi(s.pupil.Center() + Eigen::Vector2d(30 * u(rng) - 15, 20 * u(rng) - 10),
+                        p.roi.rough_px, img.size());
+    }
+    const auto f = final_det->Detect(img, roi, prior, cv::Mat());
+    const auto b = base_det->Detect(img, roi, prior, cv::Mat());
+    final_err.push_back(f ? (f->center_px - s.pupil.Center()).norm() : 1e9);
+    base_err.push_back(b ? (b->center_px - s.pupil.Center()).norm() : 1e9);
+  }
+  std::sort(final_err.begin(), final_err.end());
+  std::sort(base_err.begin(), base_err.end());
+  const double median = final_err[20], p95 = final_err[37];
+  EXPECT_LT(median, 0.25);
+  EXPECT_LT(p95, 1.0);
+  EXPECT_LT(final_err.back(), 1.0);
+  // The baseline's contour pixels and glint dents make it clearly less precise.
+  EXPECT_LT(2 * median, base_err[20]);
+  RecordProperty("final_median_px", std::to_string(median));
+  RecordProperty("final_p95_px", std::to_string(p95));
+  RecordProperty("baseline_median_px", std::to_string(base_err[20]));
+}
+
+TEST(PupilDetector, GlintMaskIsUsedInFullImageCoordinates) {
+  // A dim reflection on the pupil edge that eq 3.11's threshold (>= 200) does not catch; the
+  // caller's glint mask (full image) removes it.
+  const PupilParams p = Defaults();
+  SyntheticEyeSpec s = TypicalEyeSpec(318.4, 236.7);
+  s.glints_px = {s.pupil.PointAt(0.3)};
+  s.glint_radius_px = 3.5;
+  s.glint_level = 180;
+  s.noise_sigma = 1;
+  const cv::Mat img = RenderSyntheticEye(s, 21);
+  cv::Mat mask(img.size(), CV_8UC1, cv::Scalar(0));
+  cv::circle(mask,
+             cv::Point(static_cast<int>(s.glints_px[0].x()), static_cast<int>(s.glints_px[0].y())),
+             5, cv::Scalar(255), cv::FILLED);
+  PupilPrior prior;
+  prior.center_px = s.pupil.Center();
+  prior.major_axis_px = 2 * s.pupil.a;
+  const cv::Rect roi = CenteredRoi(s.pupil.Center(), p.roi.rough_px, img.size());
+  const auto det = MakePupilDetector("final", p);
+  PupilDebug with, without;
+  ASSERT_TRUE(det->Detect(img, roi, prior, mask, &with));
+  ASSERT_TRUE(det->Detect(img, roi, prior, cv::Mat(), &without));
+  auto near_glint = [&](const PupilDebug& d) {
+    int n = 0;
+    for (const auto& q : d.feature_points_px) n += (q - s.glints_px[0]).norm() < 3.5;
+    return n;
+  };
+  EXPECT_EQ(near_glint(with), 0);
+  EXPECT_GT(near_glint(without), 0);
+  // A mask of the wrong size is refused, not silently ignored.
+  EXPECT_FALSE(det->Detect(img, roi, prior, cv::Mat(10, 10, CV_8UC1, cv::Scalar(0))));
+}
+
+TEST(PupilDetector, ConfidenceFallsWithContrast) {
+  const PupilParams p = Defaults();
+  const auto det = MakePupilDetector("final", p);
+  double last = 2;
+  for (const double iris : {110.0, 60.0, 40.0}) {
+    SyntheticEyeSpec s = TypicalEyeSpec(318.4, 236.7);
+    s.iris_level = iris;
+    s.sclera_level = iris + 30;
+    s.noise_sigma = 1;
+    const cv::Mat img = RenderSyntheticEye(s, 22);
+    const auto d = det->Detect(img, CenteredRoi(s.pupil.Center(), p.roi.rough_px, img.size()),
+                               PupilPrior{}, cv::Mat());
+    ASSERT_TRUE(d) << iris;
+    EXPECT_LT(d->confidence, last) << iris;
+    EXPECT_GT(d->confidence, 0.0);
+    last = d->confidence;
+  }
 }
 
 TEST(PupilDetector, RejectsBadInput) {
