@@ -1,0 +1,172 @@
+#include "core/tracker/eye_tracker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+namespace purkinje {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double MsSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// Window of `size` centred on `c`, shifted (not shrunk) to lie inside the image when it fits.
+cv::Rect WindowAround(const Eigen::Vector2d& c, const cv::Size& size, const cv::Size& image) {
+  int x = static_cast<int>(std::lround(c.x() - size.width / 2.0));
+  int y = static_cast<int>(std::lround(c.y() - size.height / 2.0));
+  x = std::clamp(x, 0, std::max(0, image.width - size.width));
+  y = std::clamp(y, 0, std::max(0, image.height - size.height));
+  return cv::Rect(x, y, size.width, size.height) & cv::Rect(0, 0, image.width, image.height);
+}
+
+cv::Size ReadSize(const ConfigNode& n) {
+  const std::vector<double> v = n.AsNumbers(2);
+  return {static_cast<int>(std::lround(n.Checked(v[0], 8, 4096))),
+          static_cast<int>(std::lround(n.Checked(v[1], 8, 4096)))};
+}
+
+}  // namespace
+
+const char* ToString(TrackState s) {
+  switch (s) {
+    case TrackState::kSearching:
+      return "searching";
+    case TrackState::kTracking:
+      return "tracking";
+    case TrackState::kBlink:
+      return "blink";
+    case TrackState::kLost:
+      return "lost";
+  }
+  return "?";
+}
+
+TrackerParams LoadTrackerParams(const ConfigNode& root) {
+  TrackerParams p;
+  p.rough_roi_px = ReadSize(root["roi"]["rough_px"]);
+  p.fine_roi_px = ReadSize(root["roi"]["fine_px"]);
+  const ConfigNode t = root["tracker"];
+  p.lost_frames_before_cascade = static_cast<int>(
+      t["lost_frames_before_cascade"].Checked(t.Get<int>("lost_frames_before_cascade"), 0, 10000));
+  p.blink_min_confidence =
+      t["blink_min_confidence"].Checked(t.Get<double>("blink_min_confidence"), 0, 1);
+  p.glint = LoadGlintParams(root);
+  p.localizer = LoadEyeLocalizerParams(root);
+  return p;
+}
+
+EyeTracker::EyeTracker(TrackerParams params, const PupilDetector& detector,
+                       std::optional<GlintTemplate> glint_template,
+                       std::vector<std::string> template_led_ids)
+    : params_(std::move(params)),
+      detector_(detector),
+      localizer_(params_.localizer),
+      template_(std::move(glint_template)),
+      template_ids_(std::move(template_led_ids)) {}
+
+void EyeTracker::Reset() {
+  state_ = TrackState::kSearching;
+  last_pupil_.reset();
+  last_glints_.reset();
+  gap_frames_ = 0;
+}
+
+EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
+  const auto t_start = Clock::now();
+  EyeFrameResult r;
+  const bool valid = !gray.empty() && gray.type() == CV_8UC1;
+  // Tracking mode while the last pupil is known (tracking, or a short gap after it).
+  r.search_mode = !last_pupil_.has_value();
+
+  PupilPrior prior;
+  bool eye_found = false;
+  if (valid && !r.search_mode) {
+    prior.center_px = last_pupil_->center_px;
+    prior.major_axis_px = 2.0 * last_pupil_->ellipse.a;
+    r.pupil_roi = WindowAround(last_pupil_->center_px, params_.fine_roi_px, gray.size());
+    eye_found = true;
+  } else if (valid) {
+    const auto t0 = Clock::now();
+    const std::optional<EyeLocation> eye = localizer_.Locate(gray);
+    r.ms.localize_ms = MsSince(t0);
+    if (debug) debug->eye = eye;
+    if (eye) {
+      eye_found = true;
+      r.locate_method = eye->method;
+      r.pupil_roi = WindowAround(eye->pupil_guess_px, params_.rough_roi_px, gray.size());
+    }
+  }
+
+  if (eye_found && r.pupil_roi.area() > 0) {
+    const auto t0 = Clock::now();
+    r.pupil =
+        detector_.Detect(gray, r.pupil_roi, prior, cv::Mat(), debug ? &debug->pupil : nullptr);
+    r.ms.pupil_ms = MsSince(t0);
+    if (r.pupil) r.ms.pupil_stages = r.pupil->times;
+    if (r.pupil && r.pupil->confidence < params_.blink_min_confidence) r.pupil.reset();
+  }
+
+  if (r.pupil) {
+    state_ = TrackState::kTracking;
+    gap_frames_ = 0;
+    last_pupil_ = r.pupil;
+    r.confidence = std::clamp(r.pupil->confidence, 0.0, 1.0);
+
+    const auto t0 = Clock::now();
+    GlintCandidateResult cands = FindGlintCandidates(gray, r.pupil->center_px, params_.glint);
+    std::vector<Eigen::Vector2d> pts;
+    for (const auto& c : cands.candidates) pts.push_back(c.px);
+    r.glint_candidates = static_cast<int>(pts.size());
+    if (!template_ && template_ids_.size() >= 2 && pts.size() == template_ids_.size()) {
+      std::vector<Eigen::Vector2d> sorted = pts;
+      std::sort(sorted.begin(), sorted.end(),
+                [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() < b.x(); });
+      template_ = GlintTemplate::FromPositions(template_ids_, sorted);
+    }
+    std::optional<GlintMatch> match;
+    if (template_) match = IdentifyGlints(pts, *template_, last_glints_, params_.glint);
+    last_glints_ = match;
+    if (template_) {
+      for (size_t k = 0; k < template_->size(); ++k) {
+        const std::string& id = template_->led_ids()[k];
+        if (match && match->px[k]) {
+          r.glints.push_back({id, *match->px[k]});
+          r.pupil_glint_px.push_back({id, r.pupil->center_px - *match->px[k]});
+        } else {
+          r.missing_glints.push_back(id);
+        }
+      }
+    } else {
+      r.missing_glints = template_ids_;
+    }
+    if (match) r.glint_method = match->method;
+    r.ms.glint_ms = MsSince(t0);
+    if (debug) debug->glint = std::move(cands);
+  } else {
+    last_glints_.reset();  // glints vanish with the pupil; template search when it returns
+    if (template_)
+      r.missing_glints = template_->led_ids();
+    else
+      r.missing_glints = template_ids_;
+    if (!r.search_mode) {
+      ++gap_frames_;
+      if (gap_frames_ <= params_.lost_frames_before_cascade) {
+        state_ = TrackState::kBlink;
+      } else {
+        state_ = TrackState::kLost;  // give the pupil up: the next frame runs the localiser
+        last_pupil_.reset();
+        gap_frames_ = 0;
+      }
+    } else {
+      state_ = eye_found ? TrackState::kSearching : TrackState::kLost;
+    }
+  }
+  r.state = state_;
+  r.ms.total_ms = MsSince(t_start);
+  return r;
+}
+
+}  // namespace purkinje
