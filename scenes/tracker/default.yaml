@@ -71,6 +71,11 @@ glint:                       # A.3 (section 3.4.3)
   sort_distance_fraction: 0.70  # eq 3.19, 3.22: of the template distance
   frame_match_px: 6          # step 2b: match to the previous frame within this distance
   max_candidates: 16         # brightest candidates kept for the template search (not in thesis)
+  # Template from the scene's LED layout (core/detect/glint_projection.h): glints of a
+  # spherical cornea in primary position. Head frame: rotation centre + D = 5.3 mm along +z
+  # (Le Grand eye), anterior radius 7.8 mm. Only used when no reference frame is given.
+  template_cornea_center_head_mm: [0, 0, 5.3]
+  template_cornea_radius_mm: 7.8
 
 tracker:
   lost_frames_before_cascade: 5   # re-run the Haar cascade after this many lost frames

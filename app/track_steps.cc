@@ -1,0 +1,121 @@
+#include "app/track_steps.h"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+namespace purkinje::app {
+namespace {
+
+const cv::Scalar kGreen(0, 220, 0), kRed(0, 0, 255), kBlue(255, 128, 0), kYellow(0, 220, 255),
+    kMagenta(255, 0, 255);
+
+cv::Point2f P(const Eigen::Vector2d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y())};
+}
+
+cv::Mat Bgr(const cv::Mat& gray) {
+  cv::Mat out;
+  cv::cvtColor(gray, out, cv::COLOR_GRAY2BGR);
+  return out;
+}
+
+// Crop of `img` to `r` (clipped), enlarged `k` times for visibility.
+cv::Mat Zoom(const cv::Mat& img, const cv::Rect& r, int k) {
+  const cv::Rect c = r & cv::Rect(0, 0, img.cols, img.rows);
+  cv::Mat out;
+  if (c.area() <= 0) return out;
+  cv::resize(img(c), out, cv::Size(), k, k, cv::INTER_NEAREST);
+  return out;
+}
+
+cv::Point2f InZoom(const Eigen::Vector2d& p, const cv::Rect& r, int k) {
+  return {static_cast<float>((p.x() - r.x + 0.5) * k - 0.5),
+          static_cast<float>((p.y() - r.y + 0.5) * k - 0.5)};
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, cv::Mat>> RenderTrackSteps(const cv::Mat& gray,
+                                                              const EyeFrameResult& r,
+                                                              const TrackerDebug& d) {
+  std::vector<std::pair<std::string, cv::Mat>> steps;
+  if (gray.empty() || gray.type() != CV_8UC1) return steps;
+  const int k = 3;
+
+  cv::Mat roi = Bgr(gray);
+  if (d.eye) {
+    cv::rectangle(roi, d.eye->eye_box, kBlue, 2);
+    cv::drawMarker(roi, P(d.eye->pupil_guess_px), kBlue, cv::MARKER_CROSS, 12, 2);
+  }
+  if (r.pupil_roi.area() > 0) cv::rectangle(roi, r.pupil_roi, kGreen, 1);
+  if (d.pupil.fine_roi.area() > 0) cv::rectangle(roi, d.pupil.fine_roi, kYellow, 1);
+  if (d.glint.roi.area() > 0) cv::rectangle(roi, d.glint.roi, kMagenta, 1);
+  steps.emplace_back("1_roi", roi);
+
+  if (!d.pupil.objective_map.empty()) {
+    cv::Mat m8, color;
+    cv::normalize(d.pupil.objective_map, m8, 0, 255, cv::NORM_MINMAX, CV_8U);
+    cv::applyColorMap(m8, color, cv::COLORMAP_JET);
+    cv::resize(color, color, cv::Size(), k, k, cv::INTER_NEAREST);
+    steps.emplace_back("2_gradient_objective", color);
+  }
+  const cv::Rect fine = d.pupil.fine_roi.area() > 0 ? d.pupil.fine_roi : d.pupil.roi;
+  if (!d.pupil.edges.empty()) {
+    cv::Mat e;
+    cv::resize(Bgr(d.pupil.edges), e, cv::Size(), k, k, cv::INTER_NEAREST);
+    steps.emplace_back("3_edges", e);
+  }
+  if (fine.area() > 0 && (!d.pupil.ray_ends_px.empty() || !d.pupil.candidates_px.empty())) {
+    cv::Mat z = Zoom(Bgr(gray), fine, k);
+    const Eigen::Vector2d c = d.pupil.rough_center_px.value_or(r.pupil ? r.pupil->rough_center_px
+                                                                       : Eigen::Vector2d(0, 0));
+    for (const auto& e : d.pupil.ray_ends_px)
+      cv::line(z, InZoom(c, fine, k), InZoom(e, fine, k), kBlue, 1, cv::LINE_AA);
+    for (const auto& p : d.pupil.candidates_px)
+      cv::circle(z, InZoom(p, fine, k), 3, kYellow, cv::FILLED);
+    steps.emplace_back("4_rays_candidates", z);
+  }
+  if (fine.area() > 0 && !d.pupil.feature_points_px.empty()) {
+    cv::Mat z = Zoom(Bgr(gray), fine, k);
+    for (const auto& p : d.pupil.feature_points_px)
+      cv::circle(z, InZoom(p, fine, k), 3, kRed, cv::FILLED);
+    for (const auto& p : d.pupil.inliers_px)
+      cv::circle(z, InZoom(p, fine, k), 3, kGreen, cv::FILLED);
+    steps.emplace_back("5_ransac_inliers", z);
+  }
+  if (!d.glint.binary.empty()) {
+    cv::Mat b;
+    cv::resize(Bgr(d.glint.binary), b, cv::Size(), k, k, cv::INTER_NEAREST);
+    for (const auto& c : d.glint.candidates)
+      cv::circle(b, InZoom(c.px, d.glint.roi, k), 6, kGreen, 1);
+    steps.emplace_back("6_glint_threshold", b);
+  }
+  cv::Mat fin = Bgr(gray);
+  if (r.pupil) {
+    cv::ellipse(fin, r.pupil->ellipse.ToRotatedRect(), kGreen, 1, cv::LINE_AA);
+    cv::drawMarker(fin, P(r.pupil->center_px), kGreen, cv::MARKER_CROSS, 8, 1);
+  }
+  for (const auto& g : r.glints) {
+    cv::circle(fin, P(g.px), 4, kYellow, 1, cv::LINE_AA);
+    cv::putText(fin, g.led, P(g.px) + cv::Point2f(5, -5), cv::FONT_HERSHEY_PLAIN, 0.9, kYellow);
+  }
+  cv::putText(fin, ToString(r.state), {8, 20}, cv::FONT_HERSHEY_PLAIN, 1.4, r.pupil ? kGreen : kRed,
+              2);
+  steps.emplace_back("7_result", fin);
+  return steps;
+}
+
+cv::Mat StepsMosaic(const std::vector<std::pair<std::string, cv::Mat>>& steps, int h) {
+  std::vector<cv::Mat> tiles;
+  for (const auto& [name, img] : steps) {
+    cv::Mat t;
+    cv::resize(img, t, cv::Size(std::max(1, img.cols * h / std::max(1, img.rows)), h));
+    cv::putText(t, name, {4, h - 6}, cv::FONT_HERSHEY_PLAIN, 1.0, cv::Scalar(255, 255, 255));
+    tiles.push_back(t);
+  }
+  cv::Mat out;
+  if (!tiles.empty()) cv::hconcat(tiles, out);
+  return out;
+}
+
+}  // namespace purkinje::app
