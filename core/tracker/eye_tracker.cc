@@ -152,11 +152,11 @@ EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
     else
       r.missing_glints = template_ids_;
     if (!r.search_mode) {
-      ++gap_frames_;
-      if (gap_frames_ <= params_.lost_frames_before_cascade) {
-        state_ = TrackState::kBlink;
-      } else {
-        state_ = TrackState::kLost;  // give the pupil up: the next frame runs the localiser
+      // A short gap in tracking mode: a blink (or a lash across the pupil). After
+      // lost_frames_before_cascade such frames the pupil is given up and the next frame
+      // searches with the localiser (cascade) again.
+      state_ = TrackState::kBlink;
+      if (++gap_frames_ >= params_.lost_frames_before_cascade) {
         last_pupil_.reset();
         gap_frames_ = 0;
       }

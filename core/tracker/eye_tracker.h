@@ -9,11 +9,12 @@
 //
 // States reported per frame:
 //  kTracking  pupil found in this frame;
-//  kBlink     pupil not found for at most `lost_frames_before_cascade` frames after tracking:
-//             a short gap with the eye still where it was (a blink, a lash), tracking mode kept;
-//  kLost      the gap grew longer (reported on the frame it did), or search mode found no eye
-//             at all; the next frame searches with the localiser;
-//  kSearching search mode ran and found an eye, but the detector did not confirm a pupil.
+//  kBlink     pupil not found in tracking mode: a short gap with the eye still where it
+//             was (a blink, a lash). After `lost_frames_before_cascade` such frames in a row
+//             the pupil is given up and the next frame runs in search mode;
+//  kSearching search mode ran, the localiser found an eye, the detector no pupil;
+//  kLost      search mode ran and the localiser found no eye at all (closed lid, no eye in
+//             view, unusable frame).
 // A detection with confidence below `blink_min_confidence` counts as "pupil not found".
 //
 // All positions are full-image pixels. The tracker holds only the state the thesis carries

@@ -100,7 +100,7 @@ TEST(EyeTracker, SearchTrackBlinkLostAndReacquire) {
   EXPECT_EQ(r.glint_method, GlintMatch::Method::kPreviousFrame);
   EXPECT_EQ(r.glints.size(), 3u);
 
-  // Lids closed: 5 blink frames in tracking mode, then lost, then search mode.
+  // Lids closed: 5 blink frames in tracking mode, then search mode (localiser) again.
   for (int i = 0; i < 5; ++i) {
     r = tr.Process(Blank());
     EXPECT_EQ(r.state, TrackState::kBlink) << i;
@@ -110,10 +110,11 @@ TEST(EyeTracker, SearchTrackBlinkLostAndReacquire) {
     EXPECT_EQ(r.missing_glints.size(), 3u);
   }
   r = tr.Process(Blank());
-  EXPECT_EQ(r.state, TrackState::kLost);
-  r = tr.Process(Blank());
   EXPECT_TRUE(r.search_mode);
   EXPECT_EQ(r.state, TrackState::kLost);  // no eye at all for the localiser
+  r = tr.Process(Blank());
+  EXPECT_TRUE(r.search_mode);
+  EXPECT_EQ(r.state, TrackState::kLost);
 
   // The eye comes back elsewhere with the nasal glint occluded: search mode re-acquires it
   // and the template search identifies the two remaining glints.
