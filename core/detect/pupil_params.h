@@ -29,6 +29,9 @@ struct GradientParams {
   // Beyond the thesis: in search mode (no previous pupil) start the ascent at the maximum of the
   // dense objective on the sub-sampled grid instead of the ROI centre.
   bool search_mode_dense_start = true;
+  // Beyond the thesis: after the ascent converges, repeat it with the steps halved until the
+  // largest step is below this (sub-sampled px); 0 = the thesis' ascent only.
+  double refine_to_step_px = 0.125;
 };
 
 /// A.2.2 Starburst edge points (section 3.4.2 step 3).
@@ -66,6 +69,9 @@ struct RansacParams {
   // ransac_ellipse.h for why 2 is the default).
   double refinement_area_scale = 2.0;
   int final_refits = 2;  // refits of the best model on its inliers
+  // Confidence: inlier share x min(1, mean normal image gradient of the inliers / this
+  // (grey levels per px)); a weak, low-contrast "pupil" is less trustworthy.
+  double confidence_full_gradient = 10;
   unsigned long long seed = 1;
 };
 

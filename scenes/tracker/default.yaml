@@ -21,6 +21,9 @@ gradient:                    # A.2.1, Timm & Barth gradient pupil centre (eq 3.2
   # sub-sampled grid) rather than the ROI centre. Step sizes are along the unit ascent
   # direction, in sub-sampled pixels (see core/detect/gradient_pupil_center.cc).
   search_mode_dense_start: true
+  # Beyond the thesis: after convergence, repeat the ascent with halved steps until the largest
+  # is below this (sub-sampled px), for a ~1 px rough centre; 0 = thesis ascent only.
+  refine_to_step_px: 0.125
 
 starburst:                   # A.2.2 (section 3.4.2 step 3)
   ray_count: 140
@@ -54,6 +57,8 @@ ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   # "within the ellipse" (see core/detect/ransac_ellipse.h for why 2).
   refinement_area_scale: 2.0
   final_refits: 2            # refits of the best ellipse on its own inliers
+  # confidence = inlier share x min(1, mean inlier normal gradient / this, grey levels/px)
+  confidence_full_gradient: 10
   seed: 1
 
 baseline:                    # the initial threshold algorithm (3.4.1)
