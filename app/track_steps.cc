@@ -1,6 +1,7 @@
 #include "app/track_steps.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 namespace purkinje::app {
@@ -90,17 +91,30 @@ std::vector<std::pair<std::string, cv::Mat>> RenderTrackSteps(const cv::Mat& gra
       cv::circle(b, InZoom(c.px, d.glint.roi, k), 6, kGreen, 1);
     steps.emplace_back("6_glint_threshold", b);
   }
-  cv::Mat fin = Bgr(gray);
+  // Final pupil and glints, zoomed on a 160x120 window around the pupil (thesis figs 3.21,
+  // 3.27); the whole frame when there is no pupil.
+  cv::Mat fin;
   if (r.pupil) {
-    cv::ellipse(fin, r.pupil->ellipse.ToRotatedRect(), kGreen, 1, cv::LINE_AA);
-    cv::drawMarker(fin, P(r.pupil->center_px), kGreen, cv::MARKER_CROSS, 8, 1);
+    const cv::Rect w(static_cast<int>(r.pupil->center_px.x()) - 80,
+                     static_cast<int>(r.pupil->center_px.y()) - 60, 160, 120);
+    const cv::Rect c = w & cv::Rect(0, 0, gray.cols, gray.rows);
+    fin = Zoom(Bgr(gray), c, k);
+    std::vector<cv::Point2f> pts;
+    for (int i = 0; i < 90; ++i)
+      pts.push_back(InZoom(r.pupil->ellipse.PointAt(2 * M_PI * i / 90), c, k));
+    std::vector<cv::Point> poly(pts.begin(), pts.end());
+    cv::polylines(fin, poly, true, kGreen, 1, cv::LINE_AA);
+    cv::drawMarker(fin, InZoom(r.pupil->center_px, c, k), kGreen, cv::MARKER_CROSS, 12, 1);
+    for (size_t i = 0; i < r.glints.size(); ++i) {
+      const cv::Point2f q = InZoom(r.glints[i].px, c, k);
+      cv::circle(fin, q, 8, kYellow, 1, cv::LINE_AA);
+      const float dy = 24.f + 16.f * static_cast<float>(i % 3);  // stagger neighbouring labels
+      cv::putText(fin, r.glints[i].led, q + cv::Point2f(-20, dy), cv::FONT_HERSHEY_PLAIN, 1.0,
+                  kYellow);
+    }
+  } else {
+    fin = Bgr(gray);
   }
-  for (const auto& g : r.glints) {
-    cv::circle(fin, P(g.px), 4, kYellow, 1, cv::LINE_AA);
-    cv::putText(fin, g.led, P(g.px) + cv::Point2f(5, -5), cv::FONT_HERSHEY_PLAIN, 0.9, kYellow);
-  }
-  cv::putText(fin, ToString(r.state), {8, 20}, cv::FONT_HERSHEY_PLAIN, 1.4, r.pupil ? kGreen : kRed,
-              2);
   steps.emplace_back("7_result", fin);
   return steps;
 }
