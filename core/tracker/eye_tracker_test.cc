@@ -172,3 +172,56 @@ TEST(EyeTracker, BadFramesAreGapsNotCrashes) {
 
 }  // namespace
 }  // namespace purkinje
+
+#include "core/detect/testing/synthetic_eye.h"
+
+namespace purkinje {
+namespace {
+
+// The real pipeline: the final detector of the pupil branch inside the tracker, on a moving
+// synthetic eye with a 3-frame blink.
+TEST(EyeTracker, FinalDetectorOnSyntheticSequence) {
+  const ConfigNode root = ConfigNode::LoadFile("scenes/tracker/default.yaml");
+  const auto det = MakePupilDetector("final", LoadPupilParams(root));
+  const SyntheticEyeSpec first = TypicalEyeSpec();
+  // Template from the first frame's glint layout, as a hand-labelled reference frame would.
+  EyeTracker tr(LoadTrackerParams(root), *det,
+                GlintTemplate::FromPositions({"n", "m", "t"}, first.glints_px));
+  std::vector<double> pupil_err, glint_err;
+  int blinks = 0, frame_matched = 0;
+  for (int f = 0; f < 24; ++f) {
+    SyntheticEyeSpec s = TypicalEyeSpec(300 + 2.1 * f, 236 + 8 * std::sin(0.4 * f));
+    const bool closed = f >= 10 && f < 13;
+    if (closed) s.upper_lid_apex_y_px = 330;  // the lid covers the iris entirely
+    const EyeFrameResult r = tr.Process(RenderSyntheticEye(s, 50 + f));
+    if (closed) {
+      EXPECT_EQ(r.state, TrackState::kBlink) << f;
+      blinks += r.state == TrackState::kBlink;
+      continue;
+    }
+    ASSERT_EQ(r.state, TrackState::kTracking) << f;
+    ASSERT_TRUE(r.pupil);
+    EXPECT_EQ(r.search_mode, f == 0) << f;
+    pupil_err.push_back((r.pupil->center_px - s.pupil.Center()).norm());
+    ASSERT_EQ(r.glints.size(), 3u) << f;
+    frame_matched += r.glint_method == GlintMatch::Method::kPreviousFrame;
+    for (size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(r.glints[k].led, std::string(1, "nmt"[k]));
+      glint_err.push_back((r.glints[k].px - s.glints_px[k]).norm());
+    }
+  }
+  std::sort(pupil_err.begin(), pupil_err.end());
+  std::sort(glint_err.begin(), glint_err.end());
+  EXPECT_EQ(blinks, 3);
+  EXPECT_LT(pupil_err[pupil_err.size() / 2], 0.25);
+  EXPECT_LT(pupil_err.back(), 1.0);
+  EXPECT_LT(glint_err.back(), 0.2);
+  // After a blink the glints come back by template search; otherwise by frame matching.
+  EXPECT_EQ(frame_matched, 19);
+  std::printf("pupil error median %.3f max %.3f px; glint error median %.3f max %.3f px\n",
+              pupil_err[pupil_err.size() / 2], pupil_err.back(), glint_err[glint_err.size() / 2],
+              glint_err.back());
+}
+
+}  // namespace
+}  // namespace purkinje
