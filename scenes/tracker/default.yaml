@@ -21,6 +21,9 @@ gradient:                    # A.2.1, Timm & Barth gradient pupil centre (eq 3.2
   # sub-sampled grid) rather than the ROI centre. Step sizes are along the unit ascent
   # direction, in sub-sampled pixels (see core/detect/gradient_pupil_center.cc).
   search_mode_dense_start: true
+  # Beyond the thesis: after convergence, repeat the ascent with halved steps until the largest
+  # is below this (sub-sampled px), for a ~1 px rough centre; 0 = thesis ascent only.
+  refine_to_step_px: 0.125
 
 starburst:                   # A.2.2 (section 3.4.2 step 3)
   ray_count: 140
@@ -53,11 +56,21 @@ ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   # Mean-intensity region of that refinement relative to the ellipse area; 1 = literal
   # "within the ellipse" (see core/detect/ransac_ellipse.h for why 2).
   refinement_area_scale: 2.0
-  final_refits: 2            # refits of the best ellipse on its own inliers
+  # Beyond the thesis: refit the winner on its inliers this many times, re-selecting them within
+  # polish_inlier_error_px (all but the last refit); sheds eyelid points at a lid chord's ends.
+  final_refits: 5
+  polish_inlier_error_px: 1.0
+  # confidence = inlier share x min(1, mean inlier normal gradient / this, grey levels/px)
+  confidence_full_gradient: 10
   seed: 1
 
 baseline:                    # the initial threshold algorithm (3.4.1)
-  dark_fraction: 0.05        # fraction of pixels set to black by the histogram threshold
+  # Fraction of ROI pixels set to black by the histogram threshold. The thesis gives no value
+  # (its point is that none works for every user and camera). 0.05 of the 120x80 ROI is smaller
+  # than a 24 px pupil, so the blob was a noise-speckled part of the pupil and the refinement
+  # could not recover (5 of 8 synthetic benchmark frames, pupils 36-57 px across, lost); 0.10
+  # finds all 8. Still one preset: too large a share merges dark shadows (see the tests).
+  dark_fraction: 0.10
   min_area_px: 50
   refinement_area_scale: 2.0 # as ransac.refinement_area_scale, for the mean-intensity step
 
@@ -71,6 +84,11 @@ glint:                       # A.3 (section 3.4.3)
   sort_distance_fraction: 0.70  # eq 3.19, 3.22: of the template distance
   frame_match_px: 6          # step 2b: match to the previous frame within this distance
   max_candidates: 16         # brightest candidates kept for the template search (not in thesis)
+  # Template from the scene's LED layout (core/detect/glint_projection.h): glints of a
+  # spherical cornea in primary position. Head frame: rotation centre + D = 5.3 mm along +z
+  # (Le Grand eye), anterior radius 7.8 mm. Only used when no reference frame is given.
+  template_cornea_center_head_mm: [0, 0, 5.3]
+  template_cornea_radius_mm: 7.8
 
 tracker:
   lost_frames_before_cascade: 5   # re-run the Haar cascade after this many lost frames
