@@ -12,7 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "app/command_registry.h"
-#include "app/track_scene.h"
+#include "eval/tracking/scene_glint_layout.h"
 #include "app/track_steps.h"
 #include "core/config/yaml_config.h"
 #include "core/detect/pupil_detector.h"
@@ -61,7 +61,7 @@ int RunTrack(const TrackOptions& o) {
   auto tracker_for = [&](const std::string& eye) -> EyeTracker& {
     auto& t = trackers[eye];
     if (!t) {
-      const SceneGlintLayout layout = LoadSceneGlintLayout(o.scene, eye, cornea);
+      const eval::SceneGlintLayout layout = eval::LoadSceneGlintLayout(o.scene, eye, cornea);
       if (layout.glint_template) {
         std::string desc;
         for (size_t k = 0; k < layout.glint_template->size(); ++k) {

@@ -1,6 +1,7 @@
-// The one place where `purkinje track` reads a hardware scene (scenes/hardware/*.yaml, parsed
-// by sim/scene/eye_rig_loader.h) to get what the tracker needs of it: the LED ids and the
-// expected glint template for one eye. Adapt only this file if the scene format changes.
+// The one place where `purkinje track` and the evaluations read a hardware scene
+// (scenes/hardware/*.yaml, parsed by sim/scene/eye_rig_loader.h) to get what the tracker needs of
+// it: the LED ids and the expected glint template for one eye. Adapt only this file if the scene
+// format changes.
 #pragma once
 
 #include <optional>
@@ -10,7 +11,7 @@
 #include "core/detect/glint_projection.h"
 #include "core/detect/glint_template.h"
 
-namespace purkinje::app {
+namespace purkinje::eval {
 
 struct SceneGlintLayout {
   std::string scene_name;
@@ -24,4 +25,4 @@ struct SceneGlintLayout {
 SceneGlintLayout LoadSceneGlintLayout(const std::string& scene_path, const std::string& eye,
                                       const CorneaSphere& cornea);
 
-}  // namespace purkinje::app
+}  // namespace purkinje::eval

@@ -1,10 +1,10 @@
-#include "app/track_scene.h"
+#include "eval/tracking/scene_glint_layout.h"
 
 #include <stdexcept>
 
 #include "sim/scene/eye_rig_loader.h"
 
-namespace purkinje::app {
+namespace purkinje::eval {
 
 SceneGlintLayout LoadSceneGlintLayout(const std::string& scene_path, const std::string& eye,
                                       const CorneaSphere& cornea) {
@@ -24,4 +24,4 @@ SceneGlintLayout LoadSceneGlintLayout(const std::string& scene_path, const std::
   return out;
 }
 
-}  // namespace purkinje::app
+}  // namespace purkinje::eval

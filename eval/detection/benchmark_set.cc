@@ -1,4 +1,4 @@
-#include "eval/detection/detection_benchmark.h"
+#include "eval/detection/benchmark_set.h"
 
 #include <fmt/format.h>
 
