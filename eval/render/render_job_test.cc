@@ -123,8 +123,13 @@ TEST(RenderJob, NoiseFreeWithoutBlurIsExactQuantisation) {
   const cv::Mat img =
       cv::imread((fs::path(o.out_dir) / "frame_000000_left.png").string(), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(img.type(), CV_8UC1);
-  // v3: e = E * 800 * 3^2 * 6 / 2.8^2, v = e * 3 / 10000.
-  const double v_bg = 0.3 * 800 * 9 * 6 / (2.8 * 2.8) * 3 / 10000;
+  // e = E * sensitivity * pitch^2 * exposure / N^2, v = e * gain / full well (scene values).
+  const sim::StereoScene scene = sim::LoadStereoScene(o.scene_path);
+  const sim::SensorModel& m = scene.left.sensor;
+  const double v_bg = 0.3 * scene.hardware.sensitivity_e_per_um2_ms * m.pixel_pitch_um *
+                      m.pixel_pitch_um * m.exposure_ms / (m.f_number * m.f_number) * m.gain /
+                      m.full_well_electrons;
+  ASSERT_LT(v_bg, 1.0);
   EXPECT_EQ(img.at<uint8_t>(400, 100), static_cast<int>(std::nearbyint(v_bg * 255)));
   EXPECT_EQ(img.at<uint8_t>(250, 340), static_cast<int>(std::nearbyint(v_bg / 30 * 255)));
 }

@@ -8,8 +8,8 @@
 # Frames: positions in the RIGHT eye's head frame (mm; +x subject's right, +y down, +z forward;
 # sim/eye/eye_types.h). The left rig is the mirror image (x -> -x). The frame centre is the
 # midline, x = -IPD/2 = -31.5 mm in the right eye's frame. The two LEDs sit side by side 3 mm
-# either side of the midline, each aimed at one eye, so the mirrored description is the same
-# physical pair of LEDs.
+# either side of the midline, both aimed at the midpoint between the eyes with a wide beam so
+# that each eye sees both glints; the mirrored description is the same physical pair.
 # Values marked (assumed) are not in the thesis.
 
 name: v1
@@ -39,7 +39,7 @@ sensor:
   exposure_ms: 20.0                # (assumed) most of the 33 ms frame at 30 FPS
   full_well_electrons: 74000       # (assumed) 16.4 x ~4500 e- native
   read_noise_electrons: 10.0       # (assumed)
-  gain: 4.0                        # (assumed)
+  gain: 6.0                        # (assumed)
   raw_bits: 12                     # the real camera only delivers MJPEG; raw is for the testbed
   focus_distance_mm: 45.0          # (assumed)
   sensitivity_e_per_um2_ms: 300    # (assumed) colour sensor behind a Wratten 87C
@@ -55,16 +55,16 @@ camera_pose:
 
 ambient: 0.01                      # Wratten 87C blocks visible light
 
-leds:                              # Hamamatsu L1915, 5 mm package (assumed beam +-20 deg)
-  - id: centre_right               # 3 mm right of the midline, aimed at the right eye
+leds:                              # Hamamatsu L1915, 5 mm package (assumed wide beam +-45 deg)
+  - id: centre_right               # 3 mm right of the midline
     position_mm: [-28.5, 12.0, 45.0]
-    aim_at_mm: [0.0, 0.0, 12.0]
+    aim_at_mm: [-31.5, 0.0, 12.0]  # midpoint between the eyes
     radius_mm: 2.5
     radiant_intensity: 1.0
-    half_angle_deg: 20.0
-  - id: centre_left                # 3 mm left of the midline, aimed at the left eye
+    half_angle_deg: 45.0
+  - id: centre_left                # 3 mm left of the midline
     position_mm: [-34.5, 12.0, 45.0]
-    aim_at_mm: [-63.0, 0.0, 12.0]
+    aim_at_mm: [-31.5, 0.0, 12.0]
     radius_mm: 2.5
     radiant_intensity: 1.0
-    half_angle_deg: 20.0
+    half_angle_deg: 45.0

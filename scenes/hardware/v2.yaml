@@ -39,8 +39,8 @@ sensor:
   # noise of the high-gain mode.
   exposure_ms: 1.0                 # (assumed) the short exposure behind the poor sensitivity
   full_well_electrons: 90000       # (assumed) 10 x ~9000 e- native
-  read_noise_electrons: 20.0       # (assumed) high analog gain mode
-  gain: 80.0                       # (assumed) very high gain to reach a usable brightness
+  read_noise_electrons: 12.0       # (assumed) high analog gain mode
+  gain: 200.0                      # (assumed) very high gain to reach a usable brightness
   raw_bits: 12
   focus_distance_mm: 28.0          # (assumed)
   # Colour (Bayer) BSI sensor behind a Wratten 87C: low quantum efficiency at 850-940 nm. (assumed)

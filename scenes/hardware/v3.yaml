@@ -39,7 +39,7 @@ sensor:
   exposure_ms: 6.0                 # (assumed) within the 10 ms frame at 100 FPS
   full_well_electrons: 10000       # (assumed) 3 um global-shutter pixel
   read_noise_electrons: 5.0        # (assumed)
-  gain: 3.0                        # (assumed) analog x digital; full well maps to raw max at 1
+  gain: 4.5                        # (assumed) analog x digital; full well maps to raw max at 1
   raw_bits: 12
   focus_distance_mm: 30.0          # (assumed) fixed-focus lens set to the eye distance
   # Electrons per um^2 of pixel per ms for relative irradiance 1 at F/1: folds the LED power
