@@ -64,18 +64,18 @@ leds:                              # 890 nm; 270 ohm series resistor each (thesi
   - id: bottom_temporal
     position_mm: [14.0, 10.0, 40.0]
     aim_at_mm: [0.0, 0.0, 12.0]
-    radius_mm: 1.0                 # (assumed) 3 mm SMD emitter
+    radius_mm: 1.5                 # (assumed) 3 mm package: the lit dome is the source
     radiant_intensity: 1.0
     half_angle_deg: 30.0           # (assumed) wide-angle SMD LED
   - id: middle                     # near the top of the camera
     position_mm: [0.0, 6.5, 40.0]
     aim_at_mm: [0.0, 0.0, 12.0]
-    radius_mm: 1.0
+    radius_mm: 1.5
     radiant_intensity: 1.0
     half_angle_deg: 30.0
   - id: bottom_nasal
     position_mm: [-14.0, 10.0, 40.0]
     aim_at_mm: [0.0, 0.0, 12.0]
-    radius_mm: 1.0
+    radius_mm: 1.5
     radiant_intensity: 1.0
     half_angle_deg: 30.0
