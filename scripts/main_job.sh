@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The main job (called by scripts/main.sh after installing and building): renders a short
-# hardware-version-3 stereo sequence of the built-in trajectory (20 frames, both eyes) into
+# hardware-version-3 stereo sequence of the built-in trajectory (20 frames at 100 FPS from
+# t = 0.26 s: a fixation, the first saccade and the next fixation; both eyes) into
 # reports/main/ -- 8-bit images, 12-bit raw images, truth.jsonl and contact sheets -- and
 # prints a one-line summary. Takes well under a minute.
 set -euo pipefail
@@ -9,6 +10,6 @@ out=reports/main
 rm -rf "$out"
 mkdir -p "$out"
 build/bin/purkinje render --scene scenes/hardware/v3.yaml --subject scenes/subjects/default.yaml \
-  --frames 20 --eye both --seed 1 --out "$out" | tee "$out/summary.txt"
+  --frames 20 --start-s 0.26 --eye both --seed 1 --out "$out" | tee "$out/summary.txt"
 lines=$(wc -l < "$out/truth.jsonl")
 echo "[main_job] $lines truth records, images and contact_sheet.png in $out/"

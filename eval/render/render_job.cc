@@ -98,16 +98,16 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
   JsonlWriter truth_out((fs::path(opt.out_dir) / "truth.jsonl").string());
 
   const double step_s = opt.frame_step_s.value_or(1.0 / scene.right.frame_rate_hz);
-  const int total_images = opt.frames * static_cast<int>(opt.eyes.size());
-  const int tile_every =
-      std::max(1, (total_images + opt.max_sheet_tiles - 1) / std::max(1, opt.max_sheet_tiles));
+  // Contact sheet: whole frames (all selected eyes) spread evenly over the run.
+  const int eyes_n = static_cast<int>(opt.eyes.size());
+  const int frames_on_sheet = std::max(1, opt.max_sheet_tiles / eyes_n);
+  const int frame_every = std::max(1, (opt.frames + frames_on_sheet - 1) / frames_on_sheet);
 
   RenderJobSummary summary;
   std::vector<Tile> tiles;
   double render_ms_total = 0, level_total = 0;
   long long saturated = 0, pixels = 0;
   const auto t_start = Clock::now();
-  int image_index = 0;
   for (int frame = 0; frame < opt.frames; ++frame) {
     const double t_s = opt.start_s + frame * step_s;
     sim::EyeState state;
@@ -122,7 +122,6 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
     }
     for (const sim::EyeSide side : opt.eyes) {
       const int eye_index = side == sim::EyeSide::kLeft ? 0 : 1;
-      const int this_image = image_index++;
       const sim::EyeRig& rig = scene.Rig(side);
       const uint64_t image_seed = sim::MixSeed(opt.seed, frame, eye_index);
       const std::string name = ImageName(frame, side);
@@ -215,7 +214,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
       saturated += img.saturated_pixels;
       pixels += static_cast<long long>(img.image.total());
       level_total += cv::mean(img.image)[0];
-      if (this_image % tile_every == 0 && static_cast<int>(tiles.size()) < opt.max_sheet_tiles) {
+      if (frame % frame_every == 0 && static_cast<int>(tiles.size()) < opt.max_sheet_tiles) {
         tiles.push_back({img.image,
                          fmt::format("{} {} yaw {:.1f} pitch {:.1f} blink {:.2f}", frame,
                                      side == sim::EyeSide::kLeft ? "L" : "R", state.gaze_yaw_deg,
