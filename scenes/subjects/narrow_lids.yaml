@@ -6,3 +6,5 @@ texture_seed: 3
 lids:
   aperture_mm: 6.5
   eyelash_density: 1.4
+  upper_fraction: 0.35             # the hooded upper lid sits lower over the eye centre
+  upper_follow: 1.0                # and follows downward gaze fully

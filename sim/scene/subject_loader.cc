@@ -26,6 +26,13 @@ class Reader {
     const ConfigNode n = s[key];
     value = n.Checked(n.As<double>(), lo, hi);
   }
+  // Fields with renderer defaults (periocular shape, P4): read only when present.
+  void Optional(const std::string& section, const std::string& key, double lo, double hi,
+                double& value) const {
+    if (!root_.Has(section) || !root_[section].Has(key)) return;
+    const ConfigNode n = root_[section][key];
+    value = n.Checked(n.As<double>(), lo, hi);
+  }
   void Bool(const std::string& section, const std::string& key, bool& value) const {
     if (!HasSection(section)) return;
     const ConfigNode s = root_[section];
@@ -96,6 +103,20 @@ Subject ParseSubject(const ConfigNode& root, const Subject* base) {
   r.Number("lids", "aperture_mm", 0.0, 16.0, a.lid_aperture_mm);
   r.Number("lids", "eyelash_density", 0.0, 3.0, a.eyelash_density);
   r.Bool("lids", "mascara", a.mascara);
+  // Optional shape and appearance fields (defaults in sim/eye/eye_types.h).
+  r.Optional("lids", "clearance_mm", 0.0, 5.0, a.lid_clearance_mm);
+  r.Optional("lids", "upper_fraction", 0.1, 0.9, a.lid_upper_fraction);
+  r.Optional("lids", "upper_follow", 0.0, 1.5, a.upper_lid_follow);
+  r.Optional("lids", "lower_follow", 0.0, 1.5, a.lower_lid_follow);
+  r.Optional("lids", "palpebral_half_width_mm", 8.0, 20.0, a.palpebral_half_width_mm);
+  r.Optional("lids", "canthal_tilt_mm", -5.0, 5.0, a.canthal_tilt_mm);
+  r.Optional("lids", "shape_skew", 0.0, 3.0, a.lid_shape_skew);
+  r.Optional("appearance", "iris_texture_contrast", 0.0, 3.0, a.iris_texture_contrast);
+  r.Optional("appearance", "skin_texture_contrast", 0.0, 3.0, a.skin_texture_contrast);
+  r.Optional("face", "depth_mm", 0.0, 20.0, a.face_depth_mm);
+  r.Optional("lens", "posterior_depth_mm", 5.0, 10.0, a.posterior_lens_depth_mm);
+  r.Optional("lens", "posterior_radius_mm", 3.0, 12.0, a.posterior_lens_radius_mm);
+  r.Optional("lens", "posterior_reflectance", 0.0, 0.05, a.posterior_lens_reflectance);
 
   // Geometric consistency: the iris must fit inside the cornea's limbus and the globe.
   if (a.iris_radius_mm >= a.eyeball_radius_mm)

@@ -2,7 +2,12 @@
 // sim::EyeAnatomy (including optional spectacles). Lengths mm, angles deg.
 //
 // A file either gives every field (default.yaml) or says `extends: other.yaml` (path relative
-// to the file) and overrides only some fields.
+// to the file) and overrides only some fields. The periocular-shape and P4 fields the ray
+// tracer added (lids.clearance_mm, lids.upper_fraction, lids.upper_follow, lids.lower_follow,
+// lids.palpebral_half_width_mm, lids.canthal_tilt_mm, lids.shape_skew,
+// appearance.iris_texture_contrast, appearance.skin_texture_contrast, face.depth_mm,
+// lens.posterior_depth_mm, lens.posterior_radius_mm, lens.posterior_reflectance) are always
+// optional and default to sim/eye/eye_types.h.
 #pragma once
 
 #include <string>

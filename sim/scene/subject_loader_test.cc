@@ -34,6 +34,9 @@ TEST(SubjectLoader, ExtendsOverridesOnlyGivenFields) {
   const Subject n = LoadSubject(SubjectFile("narrow_lids.yaml"));
   EXPECT_DOUBLE_EQ(n.anatomy.lid_aperture_mm, 6.5);
   EXPECT_DOUBLE_EQ(n.anatomy.iris_albedo, 0.45);
+  EXPECT_DOUBLE_EQ(n.anatomy.lid_upper_fraction, 0.35);
+  EXPECT_DOUBLE_EQ(n.anatomy.upper_lid_follow, 1.0);
+  EXPECT_DOUBLE_EQ(n.anatomy.lower_lid_follow, 0.4);  // from default.yaml
   const Subject m = LoadSubject(SubjectFile("mascara.yaml"));
   EXPECT_TRUE(m.anatomy.mascara);
   for (const char* f : {"dark_iris.yaml", "light_iris.yaml", "flat_cornea.yaml"})
