@@ -76,9 +76,16 @@ cv::Mat MakeContactSheet(const std::vector<ContactSheetTile>& tiles,
   const int cell_h = tile_h + kCaptionHeightPx + opt.spacing_px;
   cv::Mat sheet(title_h + rows * cell_h + opt.spacing_px, cols * cell_w + opt.spacing_px, CV_8UC3,
                 cv::Scalar(40, 40, 40));
-  for (size_t i = 0; i < title_lines.size(); ++i)
+  for (size_t i = 0; i < title_lines.size(); ++i) {
+    // Shrink a title line that would not fit the sheet's width.
+    double scale = 0.55;
+    int baseline = 0;
+    const int width = cv::getTextSize(title_lines[i], kFont, scale, 1, &baseline).width;
+    const int room = sheet.cols - 2 * opt.spacing_px - 4;
+    if (width > room) scale = std::max(0.25, scale * room / width);
     cv::putText(sheet, title_lines[i], cv::Point(opt.spacing_px + 2, 18 + 22 * static_cast<int>(i)),
-                kFont, 0.55, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+                kFont, scale, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
   for (size_t i = 0; i < tiles.size(); ++i) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
     const int x0 = opt.spacing_px + c * cell_w, y0 = title_h + opt.spacing_px + r * cell_h;
