@@ -40,6 +40,5 @@ lids:
   upper_fraction: 0.45             # part of the fissure above the eye centre
   upper_follow: 0.9                # upper-lid travel per unit of vertical gaze
   lower_follow: 0.4
-  palpebral_half_width_mm: 12.0    # eye centre to canthus
 
 texture_seed: 1

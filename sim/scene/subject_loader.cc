@@ -114,6 +114,7 @@ Subject ParseSubject(const ConfigNode& root, const Subject* base) {
   r.Optional("appearance", "iris_texture_contrast", 0.0, 3.0, a.iris_texture_contrast);
   r.Optional("appearance", "skin_texture_contrast", 0.0, 3.0, a.skin_texture_contrast);
   r.Optional("face", "depth_mm", 0.0, 20.0, a.face_depth_mm);
+  r.Optional("face", "curvature_per_mm", 0.0, 0.2, a.face_curvature_per_mm);
   r.Optional("lens", "posterior_depth_mm", 5.0, 10.0, a.posterior_lens_depth_mm);
   r.Optional("lens", "posterior_radius_mm", 3.0, 12.0, a.posterior_lens_radius_mm);
   r.Optional("lens", "posterior_reflectance", 0.0, 0.05, a.posterior_lens_reflectance);

@@ -6,6 +6,7 @@
 // tracer added (lids.clearance_mm, lids.upper_fraction, lids.upper_follow, lids.lower_follow,
 // lids.palpebral_half_width_mm, lids.canthal_tilt_mm, lids.shape_skew,
 // appearance.iris_texture_contrast, appearance.skin_texture_contrast, face.depth_mm,
+// face.curvature_per_mm,
 // lens.posterior_depth_mm, lens.posterior_radius_mm, lens.posterior_reflectance) are always
 // optional and default to sim/eye/eye_types.h.
 #pragma once
