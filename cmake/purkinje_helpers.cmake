@@ -11,6 +11,7 @@ function(purkinje_add_test)
   if(T_LABELS)
     set(labels ${T_LABELS})
   endif()
+  purkinje_precompile_common_headers(${T_NAME})
   gtest_discover_tests(${T_NAME} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                        PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -23,6 +24,19 @@ function(purkinje_add_benchmark)
   cmake_parse_arguments(B "" "NAME" "SRCS;DEPS" ${ARGN})
   add_executable(${B_NAME} ${B_SRCS})
   target_link_libraries(${B_NAME} PRIVATE ${B_DEPS} benchmark::benchmark benchmark::benchmark_main)
+endfunction()
+
+# The heavy third-party headers almost every file includes, precompiled once per target: on a
+# 2-core CI machine this cuts the build by parsing Eigen/OpenCV/JSON once instead of per file.
+option(PURKINJE_PRECOMPILED_HEADERS "Precompile common third-party headers" ON)
+function(purkinje_precompile_common_headers target)
+  if(PURKINJE_PRECOMPILED_HEADERS)
+    target_precompile_headers(${target} PRIVATE
+      <Eigen/Core> <Eigen/Dense> <Eigen/Geometry>
+      <opencv2/core.hpp> <opencv2/imgproc.hpp>
+      <nlohmann/json.hpp> <fmt/format.h>
+      <algorithm> <cmath> <map> <memory> <optional> <string> <vector>)
+  endif()
 endfunction()
 
 # purkinje_add_library(NAME lib DIR dir DEPS ...)
@@ -49,8 +63,12 @@ function(purkinje_add_library)
   add_library(${L_NAME} STATIC ${lib_srcs})
   target_include_directories(${L_NAME} PUBLIC ${CMAKE_SOURCE_DIR})
   target_link_libraries(${L_NAME} PUBLIC ${L_DEPS})
+  purkinje_precompile_common_headers(${L_NAME})
   if(test_srcs)
     purkinje_add_test(NAME ${L_NAME}_tests SRCS ${test_srcs} DEPS ${L_NAME})
+    if(TARGET ${L_NAME}_tests)
+      target_precompile_headers(${L_NAME}_tests PRIVATE <gtest/gtest.h>)
+    endif()
   endif()
   if(bench_srcs)
     purkinje_add_benchmark(NAME ${L_NAME}_benchmark SRCS ${bench_srcs} DEPS ${L_NAME})
