@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-// GUESTRIN_INCLUDE
+#include "core/gaze2d/guestrin_gaze_mapper.h"
 #include "core/gaze2d/head_compensation.h"
 #include "core/gaze2d/json_fields.h"
 #include "core/gaze2d/regression_gaze_mapper.h"
@@ -158,7 +158,7 @@ void SaveGazeCalibration(const std::string& path, const GazeCalibration& calibra
 std::unique_ptr<GazeMapper> MapperFromJson(const nlohmann::json& j) {
   const std::string kind = jf::StringField(j, "kind", "mapper");
   if (kind == "polynomial") return RegressionGazeMapper::FromJson(j);
-  // GUESTRIN_FACTORY
+  if (kind == "guestrin") return GuestrinGazeMapper::FromJson(j);
   throw std::runtime_error(fmt::format("field 'mapper.kind': unknown mapping kind '{}'", kind));
 }
 
