@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/gaze2d/config_helpers.h"
 #include "core/gaze2d/guestrin_terms.h"
 
 namespace purkinje {
@@ -47,10 +48,10 @@ GuestrinSetup GuestrinSetup::FromConfig(const ConfigNode& node) {
     T["rotation_rowmajor"].Fail("not a rotation matrix");
   s.T_cam_from_screen.linear() = R;
   s.T_cam_from_screen.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  s.cornea_refractive_index = node["cornea_refractive_index"].Checked(
-      node.GetOr<double>("cornea_refractive_index", 1.3375), 1.0, 2.0);
-  s.nominal_eye_distance_mm = node["nominal_eye_distance_mm"].Checked(
-      node.GetOr<double>("nominal_eye_distance_mm", 60.0), 5.0, 1000.0);
+  s.cornea_refractive_index =
+      OptionalChecked<double>(node, "cornea_refractive_index", 1.3375, 1.0, 2.0);
+  s.nominal_eye_distance_mm =
+      OptionalChecked<double>(node, "nominal_eye_distance_mm", 60.0, 5.0, 1000.0);
   return s;
 }
 

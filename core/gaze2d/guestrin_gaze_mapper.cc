@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/gaze2d/config_helpers.h"
 #include "core/gaze2d/guestrin_terms.h"
 #include "core/gaze2d/json_fields.h"
 
@@ -12,9 +13,10 @@ namespace purkinje {
 
 namespace jf = json_fields;
 
-GuestrinMapperOptions GuestrinMapperOptions::FromConfig(const ConfigNode& node) {
+GuestrinMapperOptions GuestrinMapperOptions::FromConfig(const ConfigNode& node,
+                                                        const GuestrinSetup& setup) {
   GuestrinMapperOptions o;
-  o.setup = GuestrinSetup::FromConfig(node["setup"]);
+  o.setup = setup;
   const ConfigNode in = node["initial"];
   o.initial.R_mm = in["R_mm"].Checked(in.Get<double>("R_mm"), 5.0, 11.0);
   o.initial.K_mm = in["K_mm"].Checked(in.Get<double>("K_mm"), 2.0, 7.0);
@@ -23,12 +25,10 @@ GuestrinMapperOptions GuestrinMapperOptions::FromConfig(const ConfigNode& node) 
   o.glint_sigma_rad =
       node["glint_sigma_rad"].Checked(node.Get<double>("glint_sigma_rad"), 1e-9, 1.0);
   o.pog_sigma_mm = node["pog_sigma_mm"].Checked(node.Get<double>("pog_sigma_mm"), 1e-6, 1e3);
-  o.prior_R_sigma_mm =
-      node["prior_R_sigma_mm"].Checked(node.GetOr<double>("prior_R_sigma_mm", 0.0), 0.0, 100.0);
-  o.prior_K_sigma_mm =
-      node["prior_K_sigma_mm"].Checked(node.GetOr<double>("prior_K_sigma_mm", 0.0), 0.0, 100.0);
-  o.max_frames_per_target = static_cast<int>(node["max_frames_per_target"].Checked(
-      node.GetOr<int>("max_frames_per_target", 12), 1, 10000));
+  o.prior_R_sigma_mm = OptionalChecked<double>(node, "prior_R_sigma_mm", 0.0, 0.0, 100.0);
+  o.prior_K_sigma_mm = OptionalChecked<double>(node, "prior_K_sigma_mm", 0.0, 0.0, 100.0);
+  o.max_frames_per_target = OptionalChecked<int>(node, "max_frames_per_target", 12, 1, 10000);
+  o.max_iterations = OptionalChecked<int>(node, "max_iterations", 100, 1, 10000);
   return o;
 }
 

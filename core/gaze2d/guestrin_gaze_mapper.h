@@ -30,9 +30,11 @@ struct GuestrinMapperOptions {
   int max_frames_per_target = 12;
   int max_iterations = 100;
 
-  /// Reads {setup: {...}, initial: {R_mm, K_mm, alpha_deg, beta_deg}, glint_sigma_rad,
-  /// pog_sigma_mm, prior_R_sigma_mm, prior_K_sigma_mm, max_frames_per_target}.
-  static GuestrinMapperOptions FromConfig(const ConfigNode& node);
+  /// Reads the fit options {initial: {R_mm, K_mm, alpha_deg, beta_deg}, glint_sigma_rad,
+  /// pog_sigma_mm, prior_R_sigma_mm, prior_K_sigma_mm, max_frames_per_target, max_iterations}
+  /// (scenes/tracker/gaze2d.yaml, mappings.guestrin); the setup (camera, LEDs, screen pose)
+  /// comes from the hardware description. Throws ConfigError naming the field.
+  static GuestrinMapperOptions FromConfig(const ConfigNode& node, const GuestrinSetup& setup);
 };
 
 class GuestrinGazeMapper : public GazeMapper {

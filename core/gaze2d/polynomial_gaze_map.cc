@@ -116,7 +116,9 @@ PolynomialFitResult FitPolynomialGazeMap(const std::vector<Eigen::Vector2d>& vec
   Normalisation(targets_px, &map.output_center_px, &map.output_scale_px);
 
   // Design matrix of eq 3.26 in normalised units, with ridge rows appended.
-  const int extra = ridge_lambda > 0 ? m - 1 : 0;
+  // Ridge rows penalise only the non-linear terms (degree >= 2, the first m - 3 rows), so a
+  // strong penalty shrinks the map towards the best affine map rather than towards zero gain.
+  const int extra = ridge_lambda > 0 ? m - 3 : 0;
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n + extra, m);
   Eigen::MatrixX2d B = Eigen::MatrixX2d::Zero(n + extra, 2);
   for (int i = 0; i < n; ++i) {
@@ -127,7 +129,7 @@ PolynomialFitResult FitPolynomialGazeMap(const std::vector<Eigen::Vector2d>& vec
     B.row(i) = ((targets_px[i] - map.output_center_px) / map.output_scale_px).transpose();
   }
   const double w = std::sqrt(ridge_lambda * n);
-  for (int k = 0; k < extra; ++k) A(n + k, k) = w;  // the constant is the last term: unpenalised
+  for (int k = 0; k < extra; ++k) A(n + k, k) = w;
 
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const auto& s = svd.singularValues();

@@ -14,8 +14,11 @@
 // centred on their mean and divided by their RMS distance from it (Hartley-style), the targets
 // likewise; the design matrix is solved by SVD, and its condition number is reported so that an
 // ill-posed calibration (e.g. all targets on a line) can be refused.
-// Ridge: minimises |A c - b|^2 + lambda * n * |c without the constant term|^2 in normalised
-// units (n = sample count, so lambda is per sample and independent of the frame rate).
+// Ridge: minimises |A c - b|^2 + lambda * n * |c_nl|^2 in normalised units, where c_nl are the
+// coefficients of the non-linear terms (degree >= 2): a strong penalty shrinks the map towards
+// the best affine map, not towards zero gain (n = sample count, so lambda is per sample and
+// independent of the frame rate).
+
 #pragma once
 
 #include <Eigen/Core>

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/gaze2d/config_helpers.h"
 #include "core/gaze2d/json_fields.h"
 
 namespace purkinje {
@@ -37,13 +38,12 @@ RegressionMapperOptions RegressionMapperOptions::FromConfig(const ConfigNode& no
   if (!r) node["glint_reference"].Fail(fmt::format("expected 'first' or 'mean', got '{}'", ref));
   o.glint_reference = *r;
   o.head_compensation = node.Get<bool>("head_compensation");
-  o.ridge_lambda = node["ridge_lambda"].Checked(node.GetOr<double>("ridge_lambda", 0.0), 0.0, 1e6);
+  o.ridge_lambda = OptionalChecked<double>(node, "ridge_lambda", 0.0, 0.0, 1e6);
   if (node.Has("lambda_grid")) {
     o.lambda_grid = node["lambda_grid"].AsNumbers();
     for (double l : o.lambda_grid) node["lambda_grid"].Checked(l, 0.0, 1e6);
   }
-  o.max_condition =
-      node["max_condition"].Checked(node.GetOr<double>("max_condition", 1e7), 1.0, 1e16);
+  o.max_condition = OptionalChecked<double>(node, "max_condition", 1e7, 1.0, 1e16);
   return o;
 }
 

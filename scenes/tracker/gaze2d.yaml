@@ -29,3 +29,16 @@ mappings:
     head_compensation: true
     lambda_grid: [1.0e-7, 1.0e-6, 1.0e-5, 1.0e-4, 1.0e-3, 1.0e-2, 1.0e-1]
     max_condition: 1.0e+7
+  guestrin:                   # model-based PCCR (Guestrin & Eizenman 2006); the camera, LEDs
+                              # and screen pose come from the hardware/console description
+    initial:                  # start of the fit; population values (shared/spec/reference.md)
+      R_mm: 7.8               # corneal radius (Le Grand)
+      K_mm: 4.2               # pupil centre to corneal centre (Guestrin)
+      alpha_deg: 0.0          # kappa, horizontal: sign differs per eye, so start at 0
+      beta_deg: 1.5           # kappa, vertical
+    glint_sigma_rad: 1.0e-3   # weight of the law-of-reflection residuals
+    pog_sigma_mm: 5.0         # weight of the on-screen residuals (fixation scatter)
+    prior_R_sigma_mm: 0.5     # weak priors keep R and K from trading off under noise
+    prior_K_sigma_mm: 0.5
+    max_frames_per_target: 12
+    max_iterations: 100
