@@ -46,6 +46,23 @@ TEST(GuestrinEyeModel, InverseRecoversTheTargetExactly) {
   }
 }
 
+TEST(GuestrinEyeModel, InverseHandlesLensDistortion) {
+  auto setup = testing::ConsoleLikeSetup();
+  setup.camera.dist.k1 = -0.25;  // barrel distortion of a short eye-camera lens
+  setup.camera.dist.k2 = 0.08;
+  setup.camera.dist.p1 = 0.001;
+  const GuestrinEyeParams eye{7.8, 4.2, 5.0, 1.5};
+  const auto c = testing::CorneaCenterCam(setup, Eigen::Vector3d(4, 3, -5));
+  for (double tx : {100.0, 540.0})
+    for (double ty : {80.0, 400.0}) {
+      const auto f = guestrin::SynthesizeFeatures(setup, eye, c, {tx, ty});
+      ASSERT_TRUE(f.pupil_px && f.glints_px[0] && f.glints_px[1]);
+      const auto pog = guestrin::EstimatePointOfGaze(setup, f, eye);
+      ASSERT_TRUE(pog);
+      EXPECT_LT((*pog - Eigen::Vector2d(tx, ty)).norm(), 1e-3);
+    }
+}
+
 TEST(GuestrinEyeModel, NeedsTwoGlints) {
   const auto setup = testing::ConsoleLikeSetup();
   const GuestrinEyeParams eye;

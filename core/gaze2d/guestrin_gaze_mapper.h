@@ -7,8 +7,11 @@
 // of every used frame (up to max_frames_per_target per target, evenly spaced):
 //   - law-of-reflection residuals of each glint of frame j (sigma glint_sigma_rad),
 //   - point-of-gaze residual of frame j against its target, screen mm (sigma pog_sigma_mm),
-//   - optional Gaussian priors on R and K (population values, reference.md) that keep the fit
-//     well-posed when the calibration's noise makes R and K trade off; 0 disables a prior.
+//   - optional Gaussian priors on R and K (population values, reference.md); 0 disables one.
+//     With one camera and two LEDs R is only weakly identified (a larger cornea farther away
+//     makes nearly the same glints): on noise-free data the fit recovers R, K, alpha, beta
+//     exactly, but with 0.1 px image noise R drifts by ~1.5 mm without priors (kappa and the
+//     point of gaze stay right); the priors in scenes/tracker/gaze2d.yaml hold it near truth.
 // c_j start from the per-frame estimate with the initial R. Bounds: R 5..11 mm, K 2..7 mm,
 // |alpha|, |beta| <= 20 deg. The fit fails (and the calibration refuses) when the solver's
 // solution is unusable or fewer than 3 targets have a frame with pupil and two glints.
@@ -23,7 +26,7 @@ namespace purkinje {
 struct GuestrinMapperOptions {
   GuestrinSetup setup;
   GuestrinEyeParams initial;      // starting point (and prior means for R and K)
-  double glint_sigma_rad = 1e-3;  // ~ glint localisation 0.3 px at f = 700 px, doubled
+  double glint_sigma_rad = 5e-4;  // glint noise as camera-ray angle: ~0.3 px at f = 700 px
   double pog_sigma_mm = 5.0;      // fixation scatter on the screen during calibration
   double prior_R_sigma_mm = 0.0;  // 0 = no prior
   double prior_K_sigma_mm = 0.0;

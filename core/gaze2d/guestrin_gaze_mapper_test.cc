@@ -70,6 +70,44 @@ TEST(GuestrinGazeMapper, FitRecoversKnownEyeParameters) {
     }
 }
 
+TEST(GuestrinGazeMapper, FitUnderImageNoise) {
+  // 0.1 px noise on pupil and glints, 16 targets x 12 frames. With one camera and two LEDs the
+  // corneal radius is weakly identified (a larger, farther cornea makes nearly the same
+  // glints), so without priors R and K drift together while kappa and the point of gaze stay
+  // right; weak priors (scenes/tracker/gaze2d.yaml) keep R and K near population values.
+  const auto setup = testing::ConsoleLikeSetup();
+  const auto protocol = Gaze2dProtocol::LoadFile(kProtocol);
+  const GuestrinEyeParams truth{7.4, 4.6, 5.2, 1.7};
+  const auto pts = Synthesize(setup, truth, protocol.CalibrationSequence(16), 12, 1.0, 0.1, 9);
+  const auto test = Synthesize(setup, truth, protocol.TestSequence(), 10, 1.0, 0.1, 10);
+  for (bool priors : {false, true}) {
+    auto opt = Options(setup);
+    if (priors) opt.prior_R_sigma_mm = opt.prior_K_sigma_mm = 0.5;
+    GuestrinGazeMapper mapper(opt);
+    const auto rep = mapper.Fit(pts);
+    ASSERT_TRUE(rep.ok) << rep.failure;
+    const auto& p = *mapper.params();
+    double err = 0;
+    int n = 0;
+    for (const auto& t : test)
+      for (const auto& f : t.frames) {
+        const auto pog = mapper.Map(f);
+        ASSERT_TRUE(pog);
+        err += (*pog - t.target_px).norm();
+        ++n;
+      }
+    err /= n;
+    std::printf("priors %d: %s; test error %.2f px\n", priors, rep.details.c_str(), err);
+    EXPECT_NEAR(p.alpha_deg, truth.alpha_deg, 0.5) << rep.details;
+    EXPECT_NEAR(p.beta_deg, truth.beta_deg, 0.5) << rep.details;
+    EXPECT_LT(err, 6.0);
+    if (priors) {
+      EXPECT_NEAR(p.R_mm, truth.R_mm, 0.6) << rep.details;
+      EXPECT_NEAR(p.K_mm, truth.K_mm, 0.6) << rep.details;
+    }
+  }
+}
+
 TEST(GuestrinGazeMapper, JsonRoundTrip) {
   const auto setup = testing::ConsoleLikeSetup();
   const auto protocol = Gaze2dProtocol::LoadFile(kProtocol);

@@ -24,8 +24,12 @@ T RaySphereNear(const T* d, const T* c, const T& R) {
 }
 
 /// Law of reflection residual for one glint (Guestrin eq 4-7): the camera ray d hits the
-/// cornea at q; reflected about the normal it must point at the LED. Writes 3 components
-/// (difference of unit vectors, ~radians).
+/// cornea at q; reflected about the normal it must point at the LED. Writes 3 components:
+/// the difference of unit vectors scaled by R / (2 t), t = |q|. Why the scale: a camera-ray
+/// error of e rad moves q by t e and so the normal by t e / R, turning the reflected ray by
+/// about 2 t e / R; the scaled residual is thus ~ the camera-ray (image) angle error, so
+/// least squares weighs glints as an image reprojection error would. Unscaled, the residual
+/// of a given image noise shrinks as R grows, and a calibration fit drifts towards large R.
 template <typename T>
 void ReflectionResidual(const T* d, const T* c, const T& R, const T* led, T* res) {
   using std::sqrt;
@@ -36,7 +40,8 @@ void ReflectionResidual(const T* d, const T* c, const T& R, const T* led, T* res
   const T dn = Dot(d, n);
   for (int k = 0; k < 3; ++k) l[k] = led[k] - q[k];
   const T ln = sqrt(Dot(l, l));
-  for (int k = 0; k < 3; ++k) res[k] = (d[k] - T(2) * dn * n[k]) - l[k] / ln;
+  const T scale = R / (T(2) * t);
+  for (int k = 0; k < 3; ++k) res[k] = scale * ((d[k] - T(2) * dn * n[k]) - l[k] / ln);
 }
 
 /// Refraction of the unit direction d at a surface with unit normal n facing the incoming

@@ -36,7 +36,7 @@ mappings:
       K_mm: 4.2               # pupil centre to corneal centre (Guestrin)
       alpha_deg: 0.0          # kappa, horizontal: sign differs per eye, so start at 0
       beta_deg: 1.5           # kappa, vertical
-    glint_sigma_rad: 1.0e-3   # weight of the law-of-reflection residuals
+    glint_sigma_rad: 5.0e-4   # glint noise as camera-ray angle (~0.3 px at f = 700 px)
     pog_sigma_mm: 5.0         # weight of the on-screen residuals (fixation scatter)
     prior_R_sigma_mm: 0.5     # weak priors keep R and K from trading off under noise
     prior_K_sigma_mm: 0.5
