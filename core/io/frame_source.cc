@@ -132,26 +132,22 @@ CameraSource::CameraSource(int index, CameraSourceOptions options)
       start_(std::chrono::steady_clock::now()) {
   if (!cap_->isOpened()) throw std::runtime_error("cannot open camera " + std::to_string(index));
 }
+CameraSource::CameraSource(std::unique_ptr<cv::VideoCapture> capture, int index,
+                           CameraSourceOptions options)
+    : index_(index),
+      options_(std::move(options)),
+      cap_(std::move(capture)),
+      start_(std::chrono::steady_clock::now()) {
+  if (!cap_ || !cap_->isOpened())
+    throw std::runtime_error("cannot open camera " + std::to_string(index));
+}
 CameraSource::~CameraSource() = default;
 
-bool CameraSource::Reopen() {
-  auto wait = options_.first_backoff;
-  for (int attempt = 1; attempt <= options_.max_reopen_attempts; ++attempt) {
-    cap_->release();
-    std::this_thread::sleep_for(wait);
-    if (cap_->open(index_) && cap_->isOpened()) {
-      ++stats_.reopens;
-      spdlog::info("camera {} reopened after {} attempt(s)", index_, attempt);
-      return true;
-    }
-    spdlog::warn("camera {}: reopen attempt {}/{} failed", index_, attempt,
-                 options_.max_reopen_attempts);
-    wait = std::min(options_.max_backoff, wait * 2);
-  }
-  return false;
-}
-
 std::optional<Frame> CameraSource::Next() {
+  // Failed reads in a row, across reopens: a camera that reopens but never delivers is given
+  // up too, not retried forever.
+  int failures = 0;
+  auto wait = options_.first_backoff;
   while (true) {
     cv::Mat raw;
     if (cap_->isOpened() && cap_->read(raw)) {
@@ -168,11 +164,19 @@ std::optional<Frame> CameraSource::Next() {
       f.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
       return f;
     }
-    spdlog::error("camera {} lost (no frame); reopening", index_);
-    if (!Reopen()) {
-      spdlog::error("camera {}: giving up after {} reopen attempts", index_,
+    if (++failures > options_.max_reopen_attempts) {
+      spdlog::error("camera {}: no frame after {} reopen attempts; giving up", index_,
                     options_.max_reopen_attempts);
       return std::nullopt;
+    }
+    spdlog::error("camera {} lost (no frame); reopen attempt {}/{} in {} ms", index_, failures,
+                  options_.max_reopen_attempts, wait.count());
+    cap_->release();
+    std::this_thread::sleep_for(wait);
+    wait = std::min(options_.max_backoff, wait * 2);
+    if (cap_->open(index_) && cap_->isOpened()) {
+      ++stats_.reopens;
+      spdlog::info("camera {} reopened", index_);
     }
   }
 }

@@ -88,16 +88,21 @@ struct CameraSourceOptions {
 };
 
 /// A live camera by index. A failed grab is logged; the camera is released and reopened,
-/// waiting first_backoff, 2x, 4x ... (capped) between attempts.
+/// waiting first_backoff, 2x, 4x ... (capped) before each attempt. After
+/// max_reopen_attempts failed reads in a row (whether or not the reopen itself succeeded)
+/// the source ends.
 class CameraSource : public FrameSource {
  public:
   /// Throws std::runtime_error if the camera cannot be opened at all.
   CameraSource(int index, CameraSourceOptions options = {});
+  /// With a given capture object (already opened on `index`), e.g. a test double: its
+  /// open/read/release are virtual in cv::VideoCapture.
+  CameraSource(std::unique_ptr<cv::VideoCapture> capture, int index,
+               CameraSourceOptions options = {});
   ~CameraSource() override;
   std::optional<Frame> Next() override;
 
  private:
-  bool Reopen();
   int index_;
   CameraSourceOptions options_;
   std::unique_ptr<cv::VideoCapture> cap_;

@@ -112,6 +112,61 @@ TEST(FrameSource, VideoFile) {
   EXPECT_EQ(n, 5);
 }
 
+// A camera that delivers `good` frames, then fails `outage` reads and `failed_opens` reopen
+// attempts, then works again.
+class FlakyCamera : public cv::VideoCapture {
+ public:
+  FlakyCamera(int good, int failed_opens, int total)
+      : good_(good), failed_opens_(failed_opens), total_(total) {}
+  bool isOpened() const override { return open_; }
+  bool open(int, int) override {
+    ++open_calls;
+    open_ = open_calls > failed_opens_;
+    return open_;
+  }
+  void release() override { open_ = false; }
+  bool read(cv::OutputArray image) override {
+    if (!open_) return false;
+    if (delivered_ == good_ && !dropped_) {  // the USB link drops once
+      dropped_ = true;
+      return false;
+    }
+    if (delivered_ >= total_) return false;
+    cv::Mat(48, 64, CV_8UC3, cv::Scalar(delivered_, delivered_, delivered_)).copyTo(image);
+    ++delivered_;
+    return true;
+  }
+  int open_calls = 0;
+
+ private:
+  int good_, failed_opens_, total_;
+  bool open_ = true, dropped_ = false;
+  int delivered_ = 0;
+};
+
+TEST(FrameSource, CameraIsReopenedWithBackoffAfterALoss) {
+  CameraSourceOptions o;
+  o.first_backoff = std::chrono::milliseconds(1);
+  o.max_backoff = std::chrono::milliseconds(4);
+  o.max_reopen_attempts = 5;
+  o.eye = "right";
+  auto cam = std::make_unique<FlakyCamera>(3, 2, 6);
+  FlakyCamera* raw = cam.get();
+  CameraSource src(std::move(cam), 0, o);
+  std::vector<int> values;
+  while (auto f = src.Next()) {
+    EXPECT_EQ(f->eye, "right");
+    EXPECT_EQ(f->gray.type(), CV_8UC1);
+    values.push_back(f->gray.at<uint8_t>(0, 0));
+  }
+  // 3 frames, the loss, 2 failed reopens, a good one, 3 more frames; then the camera opens
+  // but never delivers again: after 5 failed reads the source gives up (no endless retry).
+  EXPECT_EQ(values, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_EQ(src.stats().delivered, 6);
+  EXPECT_EQ(raw->open_calls, 3 + 5);
+  EXPECT_EQ(src.stats().reopens, 1 + 5);
+}
+
 TEST(FrameSource, ToGray8) {
   EXPECT_EQ(ToGray8(cv::Mat(4, 4, CV_16UC1, cv::Scalar(65535))).at<uint8_t>(0, 0), 255);
   EXPECT_EQ(ToGray8(cv::Mat(4, 4, CV_8UC4)).type(), CV_8UC1);
