@@ -61,32 +61,53 @@ std::optional<Eigen::Vector2d> EyeLocalizer::DarkestBlob(const cv::Mat& gray,
   if (gray.empty() || gray.type() != CV_8UC1) return std::nullopt;
   const cv::Rect region = region_in & cv::Rect(0, 0, gray.cols, gray.rows);
   const double s = params_.scale;
-  const int k = std::max(3, static_cast<int>(std::lround(params_.dark_blob_diameter_px * s)) | 1);
-  if (region.width * s < k || region.height * s < k) return std::nullopt;
-  cv::Mat small, mean;
+  const int k_min =
+      std::max(3, static_cast<int>(std::lround(0.75 * params_.dark_blob_diameter_px * s)) | 1);
+  if (region.width * s < k_min || region.height * s < k_min) return std::nullopt;
+  cv::Mat small;
   cv::resize(gray(region), small, cv::Size(), s, s, cv::INTER_AREA);
-  // Mean over a pupil-sized box: lashes and lid creases are darker than the pupil in places
-  // but much thinner, so they lose against the pupil at this kernel size.
-  cv::boxFilter(small, mean, CV_32F, cv::Size(k, k), cv::Point(-1, -1), true, cv::BORDER_REPLICATE);
-  const int m = k / 2;  // ignore the border where the box is mostly replicated pixels
-  const cv::Rect inner(m, m, mean.cols - 2 * m, mean.rows - 2 * m);
-  if (inner.width <= 0 || inner.height <= 0) return std::nullopt;
-  double min_v = 0;
-  cv::Point min_loc;
-  cv::minMaxLoc(mean(inner), &min_v, nullptr, &min_loc);
-  // Median of the down-scaled region as the reference "not pupil" level.
-  std::vector<uint8_t> v(small.begin<uint8_t>(), small.end<uint8_t>());
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  if (v[v.size() / 2] - min_v < params_.min_contrast) return std::nullopt;
-  // A pupil larger than the kernel gives a plateau of near-minimal means; its centre, not
-  // its first pixel, is the pupil guess. Plateau: the connected region around the minimum
-  // within 10 % of the contrast of it.
-  const double median = v[v.size() / 2];
-  cv::Mat mask = mean(inner) <= min_v + 0.1 * (median - min_v);
+  // Centre-surround contrast: mean of the ring between a pupil-sized box (k) and a box twice
+  // its side (2k), minus the mean of the inner box. The pupil is dark *and* surrounded by the
+  // brighter iris; lashes and lid creases are thin, and the unlit dark surroundings of a
+  // near-eye IR frame are dark but have no bright surround, so neither wins. Several box
+  // sizes around the expected pupil diameter, since pupils dilate and distances vary; the
+  // best contrast over all sizes wins.
+  double best_v = -1;
+  int best_m = 0;
+  cv::Point best_loc;
+  cv::Mat best_score;
+  for (const double f : {0.75, 1.0, 1.5, 2.0, 3.0}) {
+    const int k =
+        std::max(3, static_cast<int>(std::lround(f * params_.dark_blob_diameter_px * s)) | 1);
+    const int m = k / 2;  // ignore the border where the box is mostly replicated pixels
+    if (small.cols - 2 * m <= 0 || small.rows - 2 * m <= 0) break;
+    cv::Mat inner_mean, outer_mean;
+    cv::boxFilter(small, inner_mean, CV_32F, cv::Size(k, k), cv::Point(-1, -1), true,
+                  cv::BORDER_REPLICATE);
+    cv::boxFilter(small, outer_mean, CV_32F, cv::Size(2 * k, 2 * k), cv::Point(-1, -1), true,
+                  cv::BORDER_REPLICATE);
+    const cv::Mat score = ((4.0 * outer_mean - inner_mean) / 3.0 - inner_mean)(  // ring - inner
+        cv::Rect(m, m, small.cols - 2 * m, small.rows - 2 * m));
+    double v = 0;
+    cv::Point loc;
+    cv::minMaxLoc(score, nullptr, &v, nullptr, &loc);
+    if (v > best_v) {
+      best_v = v;
+      best_loc = loc;
+      best_m = m;
+      best_score = score;
+    }
+  }
+  if (best_v < params_.min_contrast) return std::nullopt;
+  // A pupil larger than the kernel gives a plateau of near-maximal scores; its centre, not
+  // its first pixel, is the pupil guess. Plateau: the connected region around the maximum
+  // scoring at least 90 % of it.
+  cv::Mat mask = best_score >= 0.9 * best_v;
   cv::Mat labels, stats, centroids;
   cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
-  const int label = labels.at<int>(min_loc);
+  const int label = labels.at<int>(best_loc);
   const double cu = centroids.at<double>(label, 0), cv_ = centroids.at<double>(label, 1);
+  const int m = best_m;
   // Back to full resolution (pixel centres, as eq 3.10 maps the sub-sampled gradient centre).
   const double us = (cu + m + 0.5) / s - 0.5;
   const double vs = (cv_ + m + 0.5) / s - 0.5;

@@ -5,8 +5,11 @@
 //     down-scaled frame. Its largest detection is the eye box; inside it the darkest
 //     pupil-sized blob gives the pupil guess (the box centre is not the pupil).
 //  2. When the cascade finds nothing, which is common in near-eye frames that are almost all
-//     eye (the cascade was trained on eyes in faces), the darkest pupil-sized blob of the
-//     whole down-scaled frame; the eye box is then the whole frame.
+//     eye (the cascade was trained on eyes in faces), the same dark-blob search over the whole
+//     down-scaled frame; the eye box is then the whole frame.
+// "Darkest blob" = the pupil-sized box with the highest centre-surround contrast (mean of
+// the ring around it minus its own mean), so that the unlit dark corners of a near-eye IR
+// frame, which have no bright surround, are not mistaken for the pupil.
 // Pixels are full-image pixels (core/camera/camera_model.h conventions).
 #pragma once
 
@@ -57,7 +60,7 @@ class EyeLocalizer {
   EyeLocalizer& operator=(EyeLocalizer&&) noexcept;
 
   /// Locates the eye in an 8-bit grey frame. nullopt for an empty/non-CV_8UC1 frame or when
-  /// no blob is `min_contrast` darker than the frame (e.g. a closed lid or a blank frame).
+  /// no blob is `min_contrast` darker than its surround (e.g. a closed lid, a blank frame).
   std::optional<EyeLocation> Locate(const cv::Mat& gray) const;
 
   /// Method 2 alone, inside `region` (full-image pixels); same failure rules.
