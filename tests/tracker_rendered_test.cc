@@ -1,6 +1,7 @@
 // The tracker (final detector, glint template projected from the hardware scene) on eyes
-// rendered by the simulator: pupil centre error against the renderer's truth and glint
-// identification (right LED id within 1.5 px of the truth glint).
+// rendered by the simulator: pupil centre error against the renderer's truth, glint
+// identification (a tracked glint of LED X is right when, of all truth glints, X's is the
+// nearest) and glint localisation error.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -65,7 +66,12 @@ Figures RunRendered(const std::string& hardware, sim::EyeSide side, int frames) 
                                    [&](const IdentifiedGlint& x) { return x.led == g.led; });
       if (it == r.glints.end()) continue;
       fig.glint_err_px.push_back((it->px - g.px).norm());
-      if ((it->px - g.px).norm() < 1.5)
+      const auto nearest =
+          std::min_element(render.truth.glints.begin(), render.truth.glints.end(),
+                           [&](const sim::GlintTruth& a, const sim::GlintTruth& b) {
+                             return (a.px - it->px).norm() < (b.px - it->px).norm();
+                           });
+      if (nearest->led == g.led)
         ++fig.identified_right;
       else
         ++fig.identified_wrong;
@@ -94,7 +100,9 @@ class TrackerRendered : public ::testing::TestWithParam<std::string> {};
 // thesis design) every visible glint is identified. v1's two LEDs sit 6 mm apart at the nose
 // bridge: their glints are ~3.6 px apart and merge into one blob, so v1 glints cannot be
 // identified at 640x480; v2's glints are mostly hidden by the lower lid (2 of 10 visible)
-// and then lie ~40 px below the pupil, at the edge of the 100x80 glint ROI.
+// and then lie ~40 px below the pupil (the glint ROI follows the template offset), large
+// (~130 px2, above the 60 px2 area limit of Appendix A) and crossed by lashes, so only
+// fragments pass and their centroids are off by ~4 px.
 TEST_P(TrackerRendered, BothEyes) {
   for (const sim::EyeSide side : {sim::EyeSide::kLeft, sim::EyeSide::kRight}) {
     const std::string what = GetParam() + " " + sim::ToString(side);

@@ -10,6 +10,11 @@ CorneaSphere LoadCorneaSphere(const ConfigNode& root) {
     const std::vector<double> v = n.AsNumbers(3);
     for (int i = 0; i < 3; ++i) c.center_head_mm[i] = n.Checked(v[i], -100, 100);
   }
+  if (g.Has("template_pupil_center_head_mm")) {
+    const ConfigNode n = g["template_pupil_center_head_mm"];
+    const std::vector<double> v = n.AsNumbers(3);
+    for (int i = 0; i < 3; ++i) c.pupil_center_head_mm[i] = n.Checked(v[i], -100, 100);
+  }
   if (g.Has("template_cornea_radius_mm")) {
     c.radius_mm =
         g["template_cornea_radius_mm"].Checked(g.Get<double>("template_cornea_radius_mm"), 1, 50);
@@ -57,7 +62,14 @@ std::optional<GlintTemplate> ProjectGlintTemplate(const CameraIntrinsics& camera
     kept_ids.push_back(ids[i]);
     px.push_back(*uv);
   }
-  return GlintTemplate::FromPositions(kept_ids, px);
+  std::optional<GlintTemplate> t = GlintTemplate::FromPositions(kept_ids, px);
+  const auto pupil = camera.Project(T_cam_from_head * cornea.pupil_center_head_mm);
+  if (t && pupil) {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const auto& p : px) mean += p / static_cast<double>(px.size());
+    t->set_glints_minus_pupil_px(mean - *pupil);
+  }
+  return t;
 }
 
 }  // namespace purkinje

@@ -23,10 +23,14 @@ namespace purkinje {
 struct CorneaSphere {
   Eigen::Vector3d center_head_mm{0, 0, 5.3};  // head frame: rotation centre + D along +z
   double radius_mm = 7.8;
+  // Pupil centre in primary position: K = 4.2 mm in front of the cornea centre. Projected
+  // without refraction (the cornea magnifies it, but the offset only places the glint ROI).
+  Eigen::Vector3d pupil_center_head_mm{0, 0, 9.5};
 };
 
-/// Reads `glint.template_cornea_center_head_mm` and `glint.template_cornea_radius_mm`
-/// (optional; defaults above). Throws ConfigError for malformed values.
+/// Reads `glint.template_cornea_center_head_mm`, `glint.template_cornea_radius_mm` and
+/// `glint.template_pupil_center_head_mm` (optional; defaults above). Throws ConfigError for
+/// malformed values.
 CorneaSphere LoadCorneaSphere(const ConfigNode& tracker_root);
 
 /// Specular point on the sphere for an LED (head frame) and the camera centre; camera-frame
@@ -37,6 +41,7 @@ std::optional<Eigen::Vector3d> SpecularPointCam(const Eigen::Isometry3d& T_cam_f
 
 /// Glint template of the LEDs `ids` at `leds_head_mm`. LEDs whose glint does not project into
 /// the image are left out; nullopt if fewer than two remain (see GlintTemplate::FromPositions).
+/// The template also carries the glints' mean minus the projected pupil centre.
 std::optional<GlintTemplate> ProjectGlintTemplate(const CameraIntrinsics& camera,
                                                   const Eigen::Isometry3d& T_cam_from_head,
                                                   const std::vector<std::string>& ids,

@@ -57,6 +57,10 @@ TEST(GlintProjection, SymmetricLedsGiveMirroredGlints) {
   const double span = (g[0] - g[2]).norm();
   EXPECT_GT(span, 10);
   EXPECT_LT(span, 0.5 * 28 * 600 / 40);
+  // LEDs below the eye (head +y is down): glints below the pupil, centred in u.
+  ASSERT_TRUE(t->glints_minus_pupil_px());
+  EXPECT_NEAR(t->glints_minus_pupil_px()->x(), 0, 1e-9);
+  EXPECT_GT(t->glints_minus_pupil_px()->y(), 0);
 }
 
 TEST(GlintProjection, LedsOutsideTheImageAreDropped) {

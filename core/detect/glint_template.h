@@ -33,9 +33,17 @@ class GlintTemplate {
   /// g_Tk (px), in the frame of the positions the template was built from.
   const std::vector<Eigen::Vector2d>& positions_px() const { return pos_; }
 
+  /// Where the glints' mean lies relative to the pupil centre (px), when known (a template
+  /// projected from the scene); the glint ROI is centred there instead of on the pupil.
+  const std::optional<Eigen::Vector2d>& glints_minus_pupil_px() const {
+    return glints_minus_pupil_;
+  }
+  void set_glints_minus_pupil_px(const Eigen::Vector2d& d) { glints_minus_pupil_ = d; }
+
  private:
   std::vector<std::string> ids_;
   std::vector<Eigen::Vector2d> pos_;
+  std::optional<Eigen::Vector2d> glints_minus_pupil_;
 };
 
 /// Glints identified in one frame, one slot per template LED (template order).

@@ -116,7 +116,13 @@ EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
     r.confidence = std::clamp(r.pupil->confidence, 0.0, 1.0);
 
     const auto t0 = Clock::now();
-    GlintCandidateResult cands = FindGlintCandidates(gray, r.pupil->center_px, params_.glint);
+    // Glint ROI centre: the pupil (thesis), shifted to where this hardware puts the glints
+    // relative to the pupil when the template knows it (v2's glints lie ~40 px below the
+    // pupil, at the edge of a pupil-centred 100x80 ROI).
+    Eigen::Vector2d glint_center = r.pupil->center_px;
+    if (template_ && template_->glints_minus_pupil_px())
+      glint_center += *template_->glints_minus_pupil_px();
+    GlintCandidateResult cands = FindGlintCandidates(gray, glint_center, params_.glint);
     std::vector<Eigen::Vector2d> pts;
     for (const auto& c : cands.candidates) pts.push_back(c.px);
     r.glint_candidates = static_cast<int>(pts.size());

@@ -81,6 +81,9 @@ glint:                       # A.3 (section 3.4.3)
   # (Le Grand eye), anterior radius 7.8 mm. Only used when no reference frame is given.
   template_cornea_center_head_mm: [0, 0, 5.3]
   template_cornea_radius_mm: 7.8
+  # Pupil centre in primary position (K = 4.2 mm in front of the cornea centre): the glint
+  # ROI is centred on the pupil plus the projected glints-minus-pupil offset.
+  template_pupil_center_head_mm: [0, 0, 9.5]
 
 tracker:
   lost_frames_before_cascade: 5   # re-run the Haar cascade after this many lost frames
