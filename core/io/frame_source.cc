@@ -65,8 +65,10 @@ ImageDirectorySource::ImageDirectorySource(const std::string& dir, const std::st
   for (; it != end; it.increment(ec)) {
     if (ec) throw std::runtime_error("cannot read image directory '" + dir + "': " + ec.message());
     if (!it->is_regular_file(ec) || !IsImageFile(it->path())) continue;
-    if (!eye_filter.empty() && EyeSideFromFileName(it->path().filename().string()) != eye_filter)
-      continue;
+    // With a filter, images of the other side are dropped; unlabelled ones are kept (the
+    // caller labels them with the filter's side).
+    const std::string side = EyeSideFromFileName(it->path().filename().string());
+    if (!eye_filter.empty() && !side.empty() && side != eye_filter) continue;
     files_.push_back(it->path().string());
   }
   std::sort(files_.begin(), files_.end());

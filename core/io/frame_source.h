@@ -50,7 +50,7 @@ std::string EyeSideFromFileName(const std::string& file_name);
 
 /// Image files (png, jpg, jpeg, bmp, tif, tiff, pgm, ppm; case-insensitive) of a directory,
 /// sorted by name; other files (truth.jsonl, ...) are ignored. `eye_filter` "" keeps all,
-/// "left"/"right" keeps only images whose name says that side.
+/// "left"/"right" drops images whose name says the other side (unlabelled ones are kept).
 class ImageDirectorySource : public FrameSource {
  public:
   /// Throws std::runtime_error naming the directory if it does not exist or is unreadable.

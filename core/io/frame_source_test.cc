@@ -52,9 +52,10 @@ TEST(FrameSource, DirectorySkipsCorruptFilesAndKeepsOrder) {
         << bytes.substr(0, bytes.size() / 3);
   }
   std::ofstream(dir / "truth.jsonl") << "{}\n";
+  ASSERT_TRUE(cv::imwrite(dir / "zz_unlabelled.png", cv::Mat(48, 64, CV_8U, cv::Scalar(7))));
 
   ImageDirectorySource all(dir.str());
-  EXPECT_EQ(all.file_count(), 8u);
+  EXPECT_EQ(all.file_count(), 9u);
   std::vector<std::string> names;
   while (auto f = all.Next()) {
     EXPECT_EQ(f->gray.type(), CV_8UC1);
@@ -64,9 +65,10 @@ TEST(FrameSource, DirectorySkipsCorruptFilesAndKeepsOrder) {
   const std::vector<std::string> want = {
       "frame_000000_left.png:left", "frame_000000_right.png:right",
       "frame_000002_left.png:left", "frame_000002_right.png:right",
-      "frame_000003_left.png:left", "frame_000003_right.png:right"};
+      "frame_000003_left.png:left", "frame_000003_right.png:right",
+      "zz_unlabelled.png:"};
   EXPECT_EQ(names, want);
-  EXPECT_EQ(all.stats().delivered, 6);
+  EXPECT_EQ(all.stats().delivered, 7);
   EXPECT_EQ(all.stats().skipped_corrupt, 2);
   EXPECT_EQ(all.skipped_files(),
             (std::vector<std::string>{"frame_000001_left.png", "frame_000004_right.png"}));
@@ -74,10 +76,10 @@ TEST(FrameSource, DirectorySkipsCorruptFilesAndKeepsOrder) {
   ImageDirectorySource left(dir.str(), "left");
   int n = 0;
   while (auto f = left.Next()) {
-    EXPECT_EQ(f->eye, "left");
+    EXPECT_TRUE(f->eye == "left" || f->name == "zz_unlabelled.png") << f->name;
     ++n;
   }
-  EXPECT_EQ(n, 3);
+  EXPECT_EQ(n, 4);
   EXPECT_EQ(left.stats().skipped_corrupt, 1);
 }
 
