@@ -138,7 +138,7 @@ GenerateStats GenerateDetectionBenchmark(const DetectionBenchmarkSpec& spec,
     fs::create_directories(dir);
     JsonlWriter truth((dir / "truth.jsonl").string());
     sim::CameraFrameOptions options;
-    options.render.samples_per_pixel = c.samples_per_pixel;
+    options.samples_per_pixel = c.samples_per_pixel;
     options.noise = c.noise;
     options.exposure_scale = c.exposure_scale;
     options.gain_scale = c.gain_scale;

@@ -12,6 +12,7 @@
 #include "core/io/jsonl_writer.h"
 #include "eval/report/contact_sheet.h"
 #include "sim/camera/sensor_model.h"
+#include "sim/render/camera_frame.h"
 
 namespace purkinje::eval {
 namespace {
@@ -25,28 +26,6 @@ struct Tile {
   sim::EyeTruth truth;
 };
 
-// Blends `blurred` into `base` inside a feathered disc (the moving globe; lids and skin do
-// not move with the eye).
-cv::Mat BlendInDisc(const cv::Mat& base, const cv::Mat& blurred, const Eigen::Vector2d& c,
-                    double radius_px) {
-  cv::Mat out = base.clone();
-  const double feather = std::max(2.0, 0.2 * radius_px);
-  const int x0 = std::max(0, static_cast<int>(std::floor(c.x() - radius_px - feather)));
-  const int x1 = std::min(base.cols - 1, static_cast<int>(std::ceil(c.x() + radius_px + feather)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(c.y() - radius_px - feather)));
-  const int y1 = std::min(base.rows - 1, static_cast<int>(std::ceil(c.y() + radius_px + feather)));
-  for (int y = y0; y <= y1; ++y) {
-    float* o = out.ptr<float>(y);
-    const float* b = blurred.ptr<float>(y);
-    for (int x = x0; x <= x1; ++x) {
-      const double d = std::hypot(x - c.x(), y - c.y());
-      const double w = std::clamp((radius_px + feather - d) / feather, 0.0, 1.0);
-      o[x] = static_cast<float>(w * b[x] + (1 - w) * o[x]);
-    }
-  }
-  return out;
-}
-
 std::string ImageName(int frame, sim::EyeSide side) {
   return fmt::format("frame_{:06d}_{}.png", frame, sim::ToString(side));
 }
@@ -56,17 +35,6 @@ void WritePng(const std::string& path, const cv::Mat& image) {
 }
 
 }  // namespace
-
-nlohmann::json CameraJson(const CameraIntrinsics& k) {
-  const auto d = k.dist.AsArray();
-  return {{"fx", k.fx_px},
-          {"fy", k.fy_px},
-          {"cx", k.cx_px},
-          {"cy", k.cy_px},
-          {"dist", {d[0], d[1], d[2], d[3], d[4]}},
-          {"width", k.width_px},
-          {"height", k.height_px}};
-}
 
 RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBackend& backend) {
   if (opt.frames < 1) throw std::invalid_argument("render: --frames must be at least 1");
@@ -125,64 +93,33 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
       const sim::EyeRig& rig = scene.Rig(side);
       const uint64_t image_seed = sim::MixSeed(opt.seed, frame, eye_index);
       const std::string name = ImageName(frame, side);
-      sim::RenderOptions ro;
-      ro.samples_per_pixel = opt.samples_per_pixel;
-      // Blur is applied here (sim/camera/sensor_model.h), not inside the ray tracer.
-      ro.defocus = false;
-      ro.motion_blur = false;
+      sim::CameraFrameOptions fo;
+      fo.samples_per_pixel = opt.samples_per_pixel;
+      fo.defocus = opt.defocus;
+      fo.motion_blur = opt.motion_blur;
+      fo.noise = opt.noise;
       sim::EyeRender r;
       const auto t0 = Clock::now();
       try {
-        r = backend.render(rig, subject.anatomy, side, state, ro, sim::MixSeed(image_seed, 1));
+        r = backend.render(rig, subject.anatomy, side, state, sim::TracerOptions(fo),
+                           sim::MixSeed(image_seed, 1));
       } catch (const std::exception& e) {
         summary.errors.push_back(fmt::format("{}: renderer failed: {}", name, e.what()));
         ++summary.corrupt_skipped;
         continue;
       }
       render_ms_total += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      if (r.irradiance.type() != CV_32FC1 || r.irradiance.cols != rig.camera.width_px ||
-          r.irradiance.rows != rig.camera.height_px) {
-        summary.errors.push_back(
-            fmt::format("{}: renderer returned a {}x{} image of type {}, "
-                        "expected {}x{} CV_32FC1",
-                        name, r.irradiance.cols, r.irradiance.rows, r.irradiance.type(),
-                        rig.camera.width_px, rig.camera.height_px));
+      const nlohmann::json optical = backend.truth_to_json(r.truth);
+      sim::CameraFrame img;
+      try {
+        // Blur and sensor: the one camera pipeline of sim/render/camera_frame.h.
+        img = sim::ExposeCameraFrame(scene, side, subject.anatomy, state, std::move(r), fo,
+                                     image_seed);
+      } catch (const std::invalid_argument& e) {
+        summary.errors.push_back(fmt::format("{}: {}", name, e.what()));
         ++summary.corrupt_skipped;
         continue;
       }
-
-      // Optical blur on the irradiance, before noise.
-      cv::Mat irr = r.irradiance;
-      double defocus_px = 0;
-      if (opt.defocus) {
-        const double object_mm = r.truth.pupil_center_mm.z();
-        if (object_mm > 2 * rig.focal_length_mm) {
-          defocus_px = sim::BlurCircleDiameterMm(rig.focal_length_mm, rig.sensor.f_number,
-                                                 rig.sensor.focus_distance_mm, object_mm) /
-                       (rig.sensor.pixel_pitch_um * 1e-3);
-          irr = sim::ApplyPsf(irr, sim::DiscKernel(defocus_px));
-        }
-      }
-      Eigen::Vector2d motion_px = Eigen::Vector2d::Zero();
-      if (opt.motion_blur) {
-        motion_px = sim::MotionBlurExtentPx(rig, r.truth.pupil_center_mm,
-                                            r.truth.rotation_center_mm, state.gaze_velocity_deg_s);
-        if (motion_px.norm() >= 0.5) {
-          const cv::Mat blurred = sim::ApplyPsf(irr, sim::LineKernel(motion_px));
-          // The globe moves; blend the blur over the visible globe (1.4 iris radii).
-          const auto c = rig.camera.Project(r.truth.cornea_center_mm);
-          const double z = r.truth.pupil_center_mm.z();
-          if (c && z > 0)
-            irr = BlendInDisc(irr, blurred, *c,
-                              1.4 * subject.anatomy.iris_radius_mm * rig.camera.fx_px / z);
-        }
-      }
-
-      sim::SensorSettings ss;
-      ss.model = rig.sensor;
-      ss.model.noise = rig.sensor.noise && opt.noise;
-      ss.sensitivity_e_per_um2_ms = scene.hardware.sensitivity_e_per_um2_ms;
-      const sim::SensorImage img = sim::ExposeSensor(irr, ss, sim::MixSeed(image_seed, 2));
       if (img.invalid_pixels > 0)
         summary.errors.push_back(
             fmt::format("{}: {} invalid irradiance pixels set to 0", name, img.invalid_pixels));
@@ -190,7 +127,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
       WritePng((fs::path(opt.out_dir) / name).string(), img.image);
       WritePng((fs::path(opt.out_dir) / "raw" / name).string(), img.raw);
 
-      nlohmann::json j = backend.truth_to_json(r.truth);
+      nlohmann::json j = optical;
       j["image"] = name;
       j["raw_image"] = "raw/" + name;
       j["raw_bits"] = rig.sensor.raw_bits;
@@ -199,13 +136,13 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
       j["t_s"] = t_s;
       j["gaze_deg"] = {state.gaze_yaw_deg, state.gaze_pitch_deg};
       j["gaze_velocity_deg_s"] = {state.gaze_velocity_deg_s.x(), state.gaze_velocity_deg_s.y()};
-      j["camera"] = CameraJson(rig.camera);
+      j["camera"] = sim::CameraJson(rig.camera);
       j["seed"] = image_seed;
       j["run_seed"] = opt.seed;
       j["scene"] = scene.name;
       j["subject"] = subject.name;
-      j["defocus_blur_px"] = defocus_px;
-      j["motion_blur_px"] = {motion_px.x(), motion_px.y()};
+      j["defocus_blur_px"] = img.defocus_blur_px;
+      j["motion_blur_px"] = {img.motion_blur_px.x(), img.motion_blur_px.y()};
       j["saturated_pixels"] = img.saturated_pixels;
       j["invalid_pixels"] = img.invalid_pixels;
       truth_out.Write(j);
@@ -219,7 +156,7 @@ RenderJobSummary RunRenderJob(const RenderJobOptions& opt, const EyeRenderBacken
                          fmt::format("{} {} yaw {:.1f} pitch {:.1f} blink {:.2f}", frame,
                                      side == sim::EyeSide::kLeft ? "L" : "R", state.gaze_yaw_deg,
                                      state.gaze_pitch_deg, state.blink),
-                         r.truth});
+                         img.truth});
       }
     }
   }

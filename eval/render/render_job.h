@@ -77,7 +77,4 @@ struct RenderJobSummary {
 /// skipped and counted, not fatal.
 RenderJobSummary RunRenderJob(const RenderJobOptions& options, const EyeRenderBackend& backend);
 
-/// The `camera` object of a truth record: fx, fy, cx, cy, dist[5], width, height.
-nlohmann::json CameraJson(const CameraIntrinsics& camera);
-
 }  // namespace purkinje::eval
