@@ -137,14 +137,24 @@ std::optional<GradientCenterResult> GradientPupilCenter(
   const GradientField& f = *field;
   const double max_x = f.weight.cols - 1.0, max_y = f.weight.rows - 1.0;
 
-  Eigen::Vector2d c;
+  Eigen::Vector2d c(max_x / 2, max_y / 2);
   if (start_px) {
     c = ToSmall(f, *start_px);
   } else if (p.search_mode_dense_start) {
-    const cv::Mat dense = DenseSmall(f, f.weight.size());
-    cv::Point best;
-    cv::minMaxLoc(dense, nullptr, nullptr, nullptr, &best);
-    c = {best.x, best.y};
+    // Dense f(c) on a grid of at most ~1024 candidates (stride > 1 only for ROIs larger than
+    // 128x128 input px at a = 0.25); the ascent then refines the best one.
+    const int w = f.weight.cols, h = f.weight.rows;
+    const int stride = std::max(1, static_cast<int>(std::ceil(std::sqrt(w * h / 1024.0))));
+    double best_f = -1;
+    for (int r = stride / 2; r < h; r += stride) {
+      for (int col = stride / 2; col < w; col += stride) {
+        const double v = Objective(f, col, r);
+        if (v > best_f) {
+          best_f = v;
+          c = {col, r};
+        }
+      }
+    }
   } else {
     c = {max_x / 2, max_y / 2};
   }
