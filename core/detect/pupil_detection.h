@@ -45,7 +45,7 @@ struct PupilDetection {
 /// detector does not produce stay empty. Filled also when Detect returns nullopt, as far as
 /// the pipeline got.
 struct PupilDebug {
-  cv::Rect roi;             // rough ROI actually searched (clipped to the image)
+  cv::Rect roi;             // rough ROI searched (grown for a large previous pupil, clipped)
   cv::Rect fine_roi;        // Starburst + RANSAC window (final detector)
   cv::Mat objective_map;    // gradient objective f(c), CV_32F in [0,1], `roi`-sized
   cv::Mat filtered, edges;  // CV_8U, `fine_roi`-sized (baseline: binary image, `roi`)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/detect/gradient_pupil_center.h"
@@ -39,7 +40,18 @@ std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(const cv::
   if (gray8.empty() || gray8.type() != CV_8UC1) return std::nullopt;
   if (!glint_mask.empty() && (glint_mask.size() != gray8.size() || glint_mask.type() != CV_8UC1))
     return std::nullopt;
-  const cv::Rect roi = roi_in & cv::Rect(0, 0, gray8.cols, gray8.rows);
+  // Beyond the thesis: Appendix A's ROIs suit the thesis camera's ~40 px pupils; with a larger
+  // magnification (hardware v2 renders pupils up to ~105 px) they cut the pupil. When the
+  // previous pupil is known, the rough ROI is grown to at least 1.5 x its major axis around the
+  // same centre, and the fine ROI below to 2 x major axis + 20 px.
+  cv::Rect grown_roi = roi_in;
+  if (prior.major_axis_px && *prior.major_axis_px > 0) {
+    const int side = static_cast<int>(std::ceil(1.5 * *prior.major_axis_px));
+    const int w = std::max(roi_in.width, side), h = std::max(roi_in.height, side);
+    grown_roi =
+        cv::Rect(roi_in.x - (w - roi_in.width) / 2, roi_in.y - (h - roi_in.height) / 2, w, h);
+  }
+  const cv::Rect roi = grown_roi & cv::Rect(0, 0, gray8.cols, gray8.rows);
   if (debug) *debug = PupilDebug{};
   if (debug) debug->roi = roi;
   if (roi.width < 16 || roi.height < 16) return std::nullopt;
@@ -59,7 +71,15 @@ std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(const cv::
   if (debug) debug->rough_center_px = rough_px;
 
   // Step 3: Starburst in the fine ROI centred on the rough centre.
-  const cv::Rect fine = CenteredRoi(rough_px, params_.roi.fine_px, gray8.size());
+  // Fine ROI: Appendix A's size, at least the rough ROI (search mode: the eye box scales with
+  // the eye) and at least 2 x the previous major axis + 20 px (tracking mode).
+  cv::Size fine_size(std::max(params_.roi.fine_px.width, roi.width),
+                     std::max(params_.roi.fine_px.height, roi.height));
+  if (prior.major_axis_px && *prior.major_axis_px > 0) {
+    const int side = static_cast<int>(std::ceil(2 * *prior.major_axis_px + 20));
+    fine_size = {std::max(fine_size.width, side), std::max(fine_size.height, side)};
+  }
+  const cv::Rect fine = CenteredRoi(rough_px, fine_size, gray8.size());
   if (debug) debug->fine_roi = fine;
   const Eigen::Vector2d fine_off = Offset(fine);
   const cv::Mat fine_mask = glint_mask.empty() ? cv::Mat() : glint_mask(fine);
@@ -77,7 +97,8 @@ std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(const cv::
   }
 
   // Step 4: RANSAC ellipse. Without a previous pupil the rough centre is the reference of the
-  // centre-jump rejection; the size limit refers to the rough ROI (thesis: half of 120x80).
+  // centre-jump rejection. The size limit refers to the fine ROI (the thesis' 4800 px is half
+  // of 120x80; with fixed Appendix A ROIs the limit is 7200 px, a 96 px circle).
   RansacInput in;
   in.points_px.reserve(sb->points.size());
   in.gradients.reserve(sb->points.size());
@@ -86,7 +107,7 @@ std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(const cv::
     in.gradients.push_back(p.gradient);
   }
   in.prior_center_px = (prior.center_px ? *prior.center_px : rough_px) - fine_off;
-  in.roi_size = roi.size();
+  in.roi_size = fine.size();
   if (params_.ransac.intensity_refinement) in.gray8 = gray8(fine);
   const std::optional<RansacResult> fit = FitEllipseRansac(in, params_.ransac);
   const auto t3 = Clock::now();

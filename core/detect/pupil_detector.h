@@ -33,7 +33,9 @@ class PupilDetector {
 };
 
 /// Final algorithm of 3.4.2: gradient centre on the rough ROI, then Starburst + RANSAC on the
-/// fine ROI (params.roi.fine_px) centred on the rough centre.
+/// fine ROI (params.roi.fine_px) centred on the rough centre. Beyond the thesis, both ROIs grow
+/// with the previous pupil (rough >= 1.5 x, fine >= 2 x its major axis + 20 px) and the fine ROI
+/// is at least the rough ROI, so large pupils (high magnification) are not cut.
 /// Confidence = inlier share x clamp(mean normal gradient of the inliers / 20 grey levels/px).
 class GradientStarburstRansacDetector : public PupilDetector {
  public:

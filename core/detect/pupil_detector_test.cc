@@ -236,6 +236,31 @@ TEST(PupilDetector, ConfidenceFallsWithContrast) {
   }
 }
 
+TEST(PupilDetector, LargePupilGrowsTheRois) {
+  // A 104 px pupil (high-magnification camera): Appendix A's 120x80 / 120x120 ROIs would cut
+  // it and the area limit (half the ROI) would reject it; with the previous pupil known the
+  // ROIs grow with it.
+  const PupilParams p = Defaults();
+  SyntheticEyeSpec s = TypicalEyeSpec(321.3, 238.6);
+  s.pupil.a = 52;
+  s.pupil.b = 41;
+  s.iris_radius_px = 120;
+  s.noise_sigma = 2;
+  const cv::Mat img = RenderSyntheticEye(s, 31);
+  PupilPrior prior;
+  prior.center_px = s.pupil.Center() + Eigen::Vector2d(2, 1);
+  prior.major_axis_px = 2 * s.pupil.a - 3;
+  PupilDebug dbg;
+  const auto d = MakePupilDetector("final", p)
+                     ->Detect(img, CenteredRoi(*prior.center_px, p.roi.rough_px, img.size()), prior,
+                              cv::Mat(), &dbg);
+  ASSERT_TRUE(d);
+  EXPECT_LT((d->center_px - s.pupil.Center()).norm(), 0.25);
+  EXPECT_NEAR(d->ellipse.a, 52, 0.5);
+  EXPECT_GE(dbg.roi.width, 152);
+  EXPECT_GE(dbg.fine_roi.width, 221);
+}
+
 TEST(PupilDetector, RejectsBadInput) {
   const PupilParams p = Defaults();
   for (const std::string name : {"final", "baseline"}) {
