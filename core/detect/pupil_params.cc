@@ -88,6 +88,9 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
         Range(s, "glint_threshold_clamp", 0, 255);
     b.glint_dilate_px = IntOr(s, "glint_dilate_px", b.glint_dilate_px, 0, 20);
     b.subpixel_refinement = BoolOr(s, "subpixel_refinement", b.subpixel_refinement);
+    b.normalize_contrast = BoolOr(s, "normalize_contrast", b.normalize_contrast);
+    b.max_contrast_gain = NumOr(s, "max_contrast_gain", b.max_contrast_gain, 1, 64);
+    b.min_contrast_range = NumOr(s, "min_contrast_range", b.min_contrast_range, 0, 255);
   }
   {
     const ConfigNode s = root["ransac"];
@@ -102,6 +105,7 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
     r.refinement_area_scale = NumOr(s, "refinement_area_scale", r.refinement_area_scale, 1.0, 10.0);
     r.final_refits = IntOr(s, "final_refits", r.final_refits, 0, 100);
     r.polish_inlier_error_px = NumOr(s, "polish_inlier_error_px", r.polish_inlier_error_px, 0, 100);
+    r.min_inlier_fraction = NumOr(s, "min_inlier_fraction", r.min_inlier_fraction, 0, 1);
     r.confidence_full_gradient =
         NumOr(s, "confidence_full_gradient", r.confidence_full_gradient, 1e-3, 1e4);
     const ConfigNode seed = s["seed"];

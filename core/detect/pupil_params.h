@@ -53,6 +53,12 @@ struct StarburstParams {
   // Beyond the thesis: move each candidate along its ray to the maximum of the directional
   // derivative (parabolic interpolation), for sub-pixel edge points.
   bool subpixel_refinement = true;
+  // Beyond the thesis: stretch the ROI's 1st..99th intensity percentiles to 0..255 before the
+  // Gaussian and Canny (gain at most max_contrast_gain), so Appendix A's absolute Canny
+  // thresholds also find the pupil edge in dark images.
+  bool normalize_contrast = true;
+  double max_contrast_gain = 4.0;
+  double min_contrast_range = 32;  // 1st..99th percentile range below which nothing is stretched
 };
 
 /// A.2.3 RANSAC ellipse after Swirski et al. (eq 3.12-3.16).
@@ -78,6 +84,9 @@ struct RansacParams {
   // Confidence: inlier share x min(1, mean normal image gradient of the inliers / this
   // (grey levels per px)); a weak, low-contrast "pupil" is less trustworthy.
   double confidence_full_gradient = 10;
+  // Beyond the thesis: refuse the best ellipse when its inliers are fewer than this share of
+  // the feature points (noise edges of a closed eye can hold a small ellipse).
+  double min_inlier_fraction = 0.25;
   unsigned long long seed = 1;
 };
 

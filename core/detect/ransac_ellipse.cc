@@ -191,6 +191,7 @@ std::optional<RansacResult> FitEllipseRansac(const RansacInput& in, const Ransac
     best->ellipse = *e;
     best->inliers = std::move(idx);
   }
+  if (best->inliers.size() < p.min_inlier_fraction * n) return std::nullopt;
   best->support = EllipseSupport(best->ellipse, pts, in.gradients, best->inliers);
   best->mean_gradient = best->support / static_cast<double>(best->inliers.size());
   return best;

@@ -53,8 +53,9 @@ double EllipseErrorPx(const Ellipse& ellipse, const Eigen::Vector2d& p_px);
 double EllipseSupport(const Ellipse& ellipse, const std::vector<Eigen::Vector2d>& points_px,
                       const std::vector<Eigen::Vector2d>& gradients, const std::vector<int>& idx);
 
-/// Returns nullopt with fewer than 5 points, mismatched gradients, or when no sample survives
-/// the early rejection (e.g. a blink: no pupil-shaped edge set).
+/// Returns nullopt with fewer than 5 points, mismatched gradients, when no sample survives
+/// the early rejection (e.g. a blink: no pupil-shaped edge set) or when the winner's inliers
+/// are fewer than min_inlier_fraction of the points.
 std::optional<RansacResult> FitEllipseRansac(const RansacInput& input, const RansacParams& params);
 
 }  // namespace purkinje

@@ -129,6 +129,17 @@ TEST(RansacEllipse, EarlyRejections) {
   EXPECT_FALSE(FitEllipseRansac(in, RansacParams{}));
 }
 
+TEST(RansacEllipse, RefusesAMinorityEllipse) {
+  // 90 ellipse points among 110 outliers: 45 % inliers.
+  const RansacInput in = Points(90, 110, 8);
+  const auto r = FitEllipseRansac(in, RansacParams{});  // min_inlier_fraction 0.25
+  ASSERT_TRUE(r);
+  ExpectSame(r->ellipse, kTruth, 1e-6);
+  RansacParams strict;
+  strict.min_inlier_fraction = 0.5;
+  EXPECT_FALSE(FitEllipseRansac(in, strict));
+}
+
 TEST(RansacEllipse, RefusesTooFewOrMismatched) {
   RansacInput in = Points(4, 0, 6);
   EXPECT_FALSE(FitEllipseRansac(in, RansacParams{}));

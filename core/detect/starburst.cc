@@ -55,7 +55,29 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
     cv::morphologyEx(gray8, ws.opened, cv::MORPH_OPEN, k);
     opened = &ws.opened;
   }
-  opened->convertTo(ws.filtered_f, CV_32F);
+  // Beyond the thesis: stretch the ROI's contrast so that its 1st..99th intensity percentiles
+  // span 0..255 (gain clamped to [1, max_contrast_gain]; glints are < 1 % of the ROI). The
+  // Canny thresholds of Appendix A are absolute; in a dark image (hardware v1 with a dark iris:
+  // pupil 1, iris 15, sclera 65 grey levels) the pupil edge stays below them and only the
+  // limbus is found. Gradients handed on are divided by the gain, so they stay in grey levels.
+  double gain = 1.0, offset = 0.0;
+  if (p.normalize_contrast) {
+    int hist[256] = {0};
+    for (int r = 0; r < opened->rows; ++r) {
+      const auto* row = opened->ptr<std::uint8_t>(r);
+      for (int c = 0; c < opened->cols; ++c) ++hist[row[c]];
+    }
+    const double n = static_cast<double>(opened->total());
+    int lo = 0, hi = 255;
+    for (double acc = 0; lo < 255 && (acc += hist[lo]) < 0.01 * n;) ++lo;
+    for (double acc = 0; hi > 0 && (acc += hist[hi]) < 0.01 * n;) --hi;
+    if (hi - lo >= p.min_contrast_range) {  // a flat ROI (closed lid) is left alone
+      gain = std::clamp(255.0 / (hi - lo), 1.0, p.max_contrast_gain);
+      offset = -gain * lo;
+      if (gain == 1.0) offset = 0.0;
+    }
+  }
+  opened->convertTo(ws.filtered_f, CV_32F, gain, offset);
   if (p.gaussian_sigma_px > 0)
     cv::GaussianBlur(ws.filtered_f, ws.filtered_f, cv::Size(0, 0), p.gaussian_sigma_px);
   const cv::Mat& filtered_f = ws.filtered_f;
@@ -165,7 +187,8 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
     sp.position_px = center_px + r_sub * dir;
     sp.step = best.step;
     sp.ray = k;
-    sp.gradient = gradient_at(sp.position_px);
+    sp.gradient = gradient_at(sp.position_px) / gain;
+    sp.step /= gain;
     points.push_back(sp);
   }
 

@@ -44,6 +44,11 @@ starburst:                   # A.2.2 (section 3.4.2 step 3)
   glint_dilate_px: 2         # grow the glint mask so the glint's rim edges are removed too
   # Beyond the thesis: sub-pixel edge points (gradient maximum along the ray, parabolic fit).
   subpixel_refinement: true
+  # Beyond the thesis: stretch the ROI's 1st..99th percentiles to 0..255 (gain <= max) before
+  # the Gaussian and Canny, so the absolute Canny thresholds also work in dark images.
+  normalize_contrast: true
+  max_contrast_gain: 4.0
+  min_contrast_range: 32     # grey levels; a flatter ROI (closed lid, noise only) is not stretched
 
 ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   iterations: 200
@@ -62,6 +67,8 @@ ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   polish_inlier_error_px: 1.0
   # confidence = inlier share x min(1, mean inlier normal gradient / this, grey levels/px)
   confidence_full_gradient: 10
+  # Beyond the thesis: refuse when the inliers are fewer than this share of the feature points.
+  min_inlier_fraction: 0.25
   seed: 1
 
 baseline:                    # the initial threshold algorithm (3.4.1)
