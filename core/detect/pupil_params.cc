@@ -89,6 +89,7 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
     b.glint_dilate_px = IntOr(s, "glint_dilate_px", b.glint_dilate_px, 0, 20);
     b.subpixel_refinement = BoolOr(s, "subpixel_refinement", b.subpixel_refinement);
     b.normalize_contrast = BoolOr(s, "normalize_contrast", b.normalize_contrast);
+    b.prefer_first_candidate = BoolOr(s, "prefer_first_candidate", b.prefer_first_candidate);
     b.max_contrast_gain = NumOr(s, "max_contrast_gain", b.max_contrast_gain, 1, 64);
     b.min_contrast_range = NumOr(s, "min_contrast_range", b.min_contrast_range, 0, 255);
   }

@@ -56,6 +56,11 @@ struct StarburstParams {
   // Beyond the thesis: stretch the ROI's 1st..99th intensity percentiles to 0..255 before the
   // Gaussian and Canny (gain at most max_contrast_gain), so Appendix A's absolute Canny
   // thresholds also find the pupil edge in dark images.
+  // Beyond the thesis, off by default: keep the first candidate of a ray (nearest the centre)
+  // instead of the one with the larger step. With a dark iris the limbus step is the larger and
+  // the thesis rule hands RANSAC the limbus (rendered v1 dark iris: 18.5 px -> 0.04 px), but on
+  // clean synthetic eyes the first candidate is sometimes a glint-mask rim (0.17 px error).
+  bool prefer_first_candidate = false;
   bool normalize_contrast = true;
   double max_contrast_gain = 4.0;
   double min_contrast_range = 32;  // 1st..99th percentile range below which nothing is stretched

@@ -153,9 +153,14 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
     }
     out.ray_ends_px.push_back(center_px + std::min(r, max_r) * dir);
     if (cands.empty()) continue;
-    const Candidate best =
-        *std::max_element(cands.begin(), cands.end(),
-                          [](const Candidate& a, const Candidate& b) { return a.step < b.step; });
+    // Thesis: the candidate with the larger intensity step. Option: the first one from the
+    // centre (the pupil edge of a dark pupil even when the limbus step is stronger).
+    const Candidate best = p.prefer_first_candidate
+                               ? cands.front()
+                               : *std::max_element(cands.begin(), cands.end(),
+                                                   [](const Candidate& a, const Candidate& b) {
+                                                     return a.step < b.step;
+                                                   });
     double r_sub = best.r;
     if (p.subpixel_refinement) {
       // Beyond the thesis: move to the maximum of the directional derivative along the ray

@@ -4,9 +4,10 @@
 // computed and edges on glints (intensity > mu + k sigma clamped to [min, max], eq 3.11, or a
 // caller-supplied mask) are removed. Along each of `ray_count` rays from the centre, the first
 // `candidates_per_ray` edge pixels with a positive intensity step (dark pupil -> brighter iris)
-// are found and the stronger one is kept; then the top and bottom fractions of points (by image
-// row) are dropped against eyelids. Beyond the thesis, each point is moved along its ray to the
-// sub-pixel maximum of the directional derivative. Coordinates are those of the image passed in.
+// are found and the stronger one is kept (or the first, with prefer_first_candidate); then
+// the top and bottom fractions of points (by image row) are dropped against eyelids. Beyond the
+// thesis, each point is moved along its ray to the sub-pixel maximum of the directional derivative.
+// Coordinates are those of the image passed in.
 #pragma once
 
 #include <Eigen/Core>

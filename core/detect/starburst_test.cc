@@ -145,6 +145,27 @@ TEST(Starburst, LeavesTheInputUntouched) {
   EXPECT_EQ(cv::norm(big, big_copy, cv::NORM_INF), 0);
 }
 
+TEST(Starburst, FirstCandidateOptionKeepsThePupilOfADarkIris) {
+  // Dark iris: the pupil step (10 -> 28) is weaker than the limbus step (28 -> 160).
+  SyntheticEyeSpec s = DiscSpec();
+  s.pupil_level = 10;
+  s.iris_level = 28;
+  s.iris_radius_px = 40;
+  const cv::Mat img = RenderSyntheticEye(s, 9);
+  StarburstParams p;
+  auto on_pupil = [&](const StarburstResult& r) {
+    int n = 0;
+    for (const auto& sp : r.points) n += std::abs(RadialError(sp.position_px)) < 0.5;
+    return n;
+  };
+  const auto thesis = FindStarburstPoints(img, {60, 60}, std::nullopt, cv::Mat(), p);
+  p.prefer_first_candidate = true;
+  const auto first = FindStarburstPoints(img, {60, 60}, std::nullopt, cv::Mat(), p);
+  ASSERT_TRUE(thesis && first);
+  EXPECT_LT(on_pupil(*thesis), 20);
+  EXPECT_GE(on_pupil(*first), 100);
+}
+
 TEST(Starburst, RejectsBadInput) {
   const cv::Mat img = RenderSyntheticEye(DiscSpec(), 7);
   EXPECT_FALSE(FindStarburstPoints(img, {-1, 60}, std::nullopt, cv::Mat(), StarburstParams{}));

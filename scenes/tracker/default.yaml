@@ -44,6 +44,10 @@ starburst:                   # A.2.2 (section 3.4.2 step 3)
   glint_dilate_px: 2         # grow the glint mask so the glint's rim edges are removed too
   # Beyond the thesis: sub-pixel edge points (gradient maximum along the ray, parabolic fit).
   subpixel_refinement: true
+  # Beyond the thesis: true keeps a ray's first candidate (nearest the centre), not the stronger;
+  # with a dark iris the limbus step is the stronger (rendered v1 dark iris: 18.5 -> 0.04 px),
+  # but on clean synthetic eyes a glint-mask rim is sometimes first (0.17 px). false = thesis.
+  prefer_first_candidate: false
   # Beyond the thesis: stretch the ROI's 1st..99th percentiles to 0..255 (gain <= max) before
   # the Gaussian and Canny, so the absolute Canny thresholds also work in dark images.
   normalize_contrast: true
