@@ -1,15 +1,24 @@
 #!/usr/bin/env bash
-# The main job (called by scripts/main.sh after installing and building): renders a short
-# hardware-version-3 stereo sequence of the built-in trajectory (20 frames at 100 FPS from
-# t = 0.26 s: a fixation, the first saccade and the next fixation; both eyes) into
-# reports/main/ -- 8-bit images, 12-bit raw images, truth.jsonl and contact sheets -- and
-# prints a one-line summary. Takes well under a minute.
+# The main job (called by scripts/main.sh after installing and building). Writes into
+# reports/main/ (not committed):
+#  1. render/: a short hardware-version-3 stereo sequence of the built-in trajectory (20 frames
+#     at 100 FPS from t = 0.26 s: a fixation, the first saccade and the next fixation; both
+#     eyes) -- 8-bit images, 12-bit raw images, truth.jsonl and contact sheets;
+#  2. detection/: a small deterministic detection benchmark set (every condition of
+#     scenes/benchmarks/detection.yaml, 2 sequences x 10 frames x 2 eyes), tracked by the final
+#     and the baseline detectors and compared with the truth: detection/report/report.md.
+# Prints a one-line summary per step and the detection table. A few minutes on 2 cores.
+# The full detection set (8 sequences x 20 frames per condition, 3520 images) is
+#   build/bin/purkinje dataset detection --out out/detection && \
+#   build/bin/purkinje eval detection --dataset out/detection
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=reports/main
 rm -rf "$out"
 mkdir -p "$out"
 build/bin/purkinje render --scene scenes/hardware/v3.yaml --subject scenes/subjects/default.yaml \
-  --frames 20 --start-s 0.26 --eye both --seed 1 --out "$out" | tee "$out/summary.txt"
-lines=$(wc -l < "$out/truth.jsonl")
-echo "[main_job] $lines truth records, images and contact_sheet.png in $out/"
+  --frames 20 --start-s 0.26 --eye both --seed 1 --out "$out/render" | tee "$out/render_summary.txt"
+echo "[main_job] $(wc -l < "$out/render/truth.jsonl") truth records, images and contact sheets in $out/render/"
+build/bin/purkinje dataset detection --spec scenes/benchmarks/detection.yaml --sequences 2 \
+  --frames-per-sequence 10 --out "$out/detection"
+build/bin/purkinje eval detection --dataset "$out/detection" --detector both | tee "$out/detection_summary.txt"
