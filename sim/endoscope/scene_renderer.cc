@@ -454,23 +454,30 @@ void SceneRenderer::RenderCamera(EndoscopeCamera camera, cv::Mat* bgr, cv::Mat* 
   }
   const Eigen::Vector3d& bg = settings_.background_rgb;
   const int n_jitter = settings_.jitter;
+  const int passes = n_jitter * n_jitter;
+  const cv::Mat buffer(p.height, p.width, CV_32FC4,
+                       const_cast<float*>(ctx_->float_pixels().data()));
   cv::Mat sum, first;
-  for (int pass = 0; pass < n_jitter * n_jitter; ++pass) {
+  for (int pass = 0; pass < passes; ++pass) {
     // Pass k samples the scene at render coordinate (i + dx, j + dy): shifting the principal
     // point by -d moves the picture by -d.
     const double dx = (pass % n_jitter + 0.5) / n_jitter - 0.5;
     const double dy = (pass / n_jitter + 0.5) / n_jitter - 0.5;
     DrawPass(p, T_cam_from_world, T_cam_from_endoscope, dx, dy);
-    const cv::Mat rgbz(p.height, p.width, CV_32FC4,
-                       const_cast<float*>(ctx_->float_pixels().data()));
+    if (passes == 1) break;  // use the buffer in place, no copies
     if (pass == 0) {
-      rgbz.copyTo(first);
-      rgbz.copyTo(sum);
+      buffer.copyTo(first);
+      buffer.copyTo(sum);
     } else {
-      sum += rgbz;
+      sum += buffer;
     }
   }
-  const cv::Mat rgbz = sum * (1.0 / (n_jitter * n_jitter));
+  if (passes == 1) {
+    first = buffer;
+  } else {
+    sum *= 1.0 / passes;
+  }
+  const cv::Mat& rgbz = passes == 1 ? buffer : sum;
   const auto t1 = std::chrono::steady_clock::now();
   // Colour: the jitter-averaged (area-sampled) render; alpha is camera z in mm, taken from the
   // first pass only (averaging depths across an edge would invent surfaces).
