@@ -15,7 +15,7 @@ namespace purkinje::sim {
 /// interpolations of its four corners (exact without distortion, second order with it).
 /// Error bound with distortion: bilinear interpolation over a 1 px cell errs by at most
 /// h^2/8 * max|d^2 x_u / du^2| with h = 1 px, i.e. about (1/8) * 6 |k1| r / f_px px, which for
-/// the v3 lens (k1 = -0.12, f = 433 px, r <= 0.92 at the image corners) is below 2e-4 px;
+/// the v3 lens (k1 = -0.12, f = 433 px, r <= 0.92 at the image corners) is about 2e-4 px;
 /// ray_table_test measures 2.4e-4 px (k2 and tangential terms included), far under 0.01 px.
 struct RayTable {
   CameraIntrinsics camera;
