@@ -1,0 +1,266 @@
+// The report of `purkinje study gaze3d`: summary.json, CSV of every sample and figure, gnuplot
+// box plots like thesis figures 4.11 / 4.12 and index.html with a table like 4.3 beside the
+// thesis' own figures (from /work/shared/spec/reference.md and thesis 4.5-4.7).
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "eval/gaze3d/gaze3d_study.h"
+
+namespace purkinje::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Thesis figures (table 4.3, 4.5, 4.6, 4.7), mean and sd in mm; NaN where the thesis has none.
+struct ThesisFigure {
+  double mean_mm, sd_mm;
+};
+const std::map<std::string, std::map<std::string, ThesisFigure>>& ThesisTable43() {
+  static const std::map<std::string, std::map<std::string, ThesisFigure>> t{
+      {"one_step",
+       {{"manual", {18.44, 8.15}}, {"automated", {15.93, 8.40}}, {"combined", {17.18, 8.13}}}},
+      {"two_step",
+       {{"manual", {13.67, 3.77}}, {"automated", {12.98, 2.78}}, {"combined", {13.33, 3.23}}}}};
+  return t;
+}
+struct ThesisT {
+  int df;
+  double t, p;
+};
+const std::map<std::string, ThesisT>& ThesisTTests() {
+  static const std::map<std::string, ThesisT> t{
+      {"one_step_manual_gt_automated", {8, 0.6004, 0.2824}},
+      {"two_step_manual_gt_automated", {8, 0.7616, 0.2341}},
+      {"one_step_gt_two_step", {17, 2.2116, 0.0205}}};
+  return t;
+}
+
+std::ofstream Open(const fs::path& p) {
+  std::ofstream f(p);
+  if (!f) throw std::runtime_error("cannot write " + p.string());
+  f.precision(10);
+  return f;
+}
+
+json StatJson(const std::vector<double>& v) {
+  const auto [mean, sd] = MeanSd(v);
+  return {{"mean_mm", mean}, {"sd_mm", sd}, {"n", v.size()}};
+}
+
+std::string Fmt(const json& s) {
+  return fmt::format("{:.2f} &plusmn; {:.2f}", s["mean_mm"].get<double>(),
+                     s["sd_mm"].get<double>());
+}
+
+}  // namespace
+
+int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
+  if (options.out_dir.empty()) throw std::invalid_argument("--out is required");
+  const Gaze3dStudyResult r = RunGaze3dStudyInMemory(options);
+  const fs::path out(options.out_dir);
+  fs::create_directories(out);
+
+  // --- CSV -------------------------------------------------------------------------------
+  {
+    auto f = Open(out / "samples.csv");
+    f << "participant,test,method,target,sample,truth_x_mm,truth_y_mm,truth_z_mm,est_x_mm,"
+         "est_y_mm,est_z_mm,error_mm,depth_clamped\n";
+    for (const auto& s : r.samples)
+      f << s.participant << ',' << s.test << ',' << s.method << ',' << s.target << ',' << s.sample
+        << ',' << s.truth_mm.x() << ',' << s.truth_mm.y() << ',' << s.truth_mm.z() << ','
+        << s.estimate_mm.x() << ',' << s.estimate_mm.y() << ',' << s.estimate_mm.z() << ','
+        << s.error_mm << ',' << (s.depth_clamped ? 1 : 0) << '\n';
+  }
+  {
+    auto f = Open(out / "per_participant.csv");
+    f << "participant,test,method,mean_error_mm\n";
+    for (const auto& [method, tests] : r.per_participant_mm)
+      for (const auto& [test, v] : tests)
+        for (size_t i = 0; i < v.size(); ++i)
+          f << i << ',' << test << ',' << method << ',' << v[i] << '\n';
+  }
+  {
+    auto f = Open(out / "depth_test.csv");
+    f << "participant,depth_mm,error_mm\n";
+    for (const auto& d : r.depth_test)
+      f << d.participant << ',' << d.depth_mm << ',' << d.error_mm << '\n';
+  }
+  {
+    auto f = Open(out / "hand_eye.csv");
+    f << "psm,positions,tip_noise_px,transform_error_mm,residual_mm,rms_reprojection_px\n";
+    for (int a = 0; a < 2; ++a)
+      f << "psm" << a + 1 << ',' << r.hand_eye[a].positions << ',' << r.hand_eye[a].tip_noise_px
+        << ',' << r.hand_eye[a].transform_error_mm << ',' << r.hand_eye[a].residual_mm << ','
+        << r.hand_eye[a].rms_reprojection_px << '\n';
+  }
+
+  // --- summary.json ----------------------------------------------------------------------
+  json j;
+  j["participants"] = r.participants;
+  j["seed"] = r.seed;
+  j["invalid_samples"] = r.invalid_samples;
+  j["statistic"] =
+      "mean and sd over participants of each participant's mean 3D error on the test board";
+  for (const auto& m : Gaze3dMethods()) {
+    const auto& pm = r.per_participant_mm.at(m);
+    for (const auto& t : Gaze3dTests()) j["methods"][m][t] = StatJson(pm.at(t));
+    std::vector<double> both = pm.at("manual");
+    both.insert(both.end(), pm.at("automated").begin(), pm.at("automated").end());
+    j["methods"][m]["combined"] = StatJson(both);
+  }
+  for (const auto& [name, t] : r.t_tests) {
+    if (!t) {
+      j["t_tests"][name] = nullptr;
+      continue;
+    }
+    j["t_tests"][name] = {{"n", t->n},
+                          {"df", t->df},
+                          {"mean_diff_mm", t->mean_diff},
+                          {"sd_diff_mm", t->sd_diff},
+                          {"t", t->t},
+                          {"p_one_sided", t->p_one_sided},
+                          {"alpha", 0.05},
+                          {"significant", t->significant}};
+  }
+  for (int a = 0; a < 2; ++a) {
+    const auto& h = r.hand_eye[a];
+    j["hand_eye"][fmt::format("psm{}", a + 1)] = {{"positions", h.positions},
+                                                  {"tip_noise_px", h.tip_noise_px},
+                                                  {"transform_error_mm", h.transform_error_mm},
+                                                  {"residual_mm", h.residual_mm},
+                                                  {"rms_reprojection_px", h.rms_reprojection_px}};
+  }
+  std::vector<double> depth_all;
+  std::map<double, std::vector<double>> depth_by;
+  for (const auto& d : r.depth_test) {
+    depth_all.push_back(d.error_mm);
+    depth_by[d.depth_mm].push_back(d.error_mm);
+  }
+  j["depth_test"] = StatJson(depth_all);
+  for (const auto& [z, v] : depth_by)
+    j["depth_test"]["per_depth"][fmt::format("{:g}", z)] = StatJson(v);
+  for (const auto& [m, tests] : ThesisTable43())
+    for (const auto& [t, f] : tests)
+      j["thesis"]["methods"][m][t] = {{"mean_mm", f.mean_mm}, {"sd_mm", f.sd_mm}};
+  for (const auto& [name, t] : ThesisTTests())
+    j["thesis"]["t_tests"][name] = {{"df", t.df}, {"t", t.t}, {"p_one_sided", t.p}};
+  j["thesis"]["hand_eye"] = {{"psm1", {{"residual_mm", 1.85}}}, {"psm2", {{"residual_mm", 2.05}}}};
+  j["thesis"]["depth_test"] = {{"mean_mm", 6.20}, {"sd_mm", 3.60}};
+  Open(out / "summary.json") << j.dump(2) << '\n';
+
+  // --- box plots (figures 4.11, 4.12) ------------------------------------------------------
+  bool plots_ok = false;
+  if (options.plots) {
+    {
+      auto f = Open(out / "fig_4_11.dat");
+      f << "# one_step_manual one_step_automated two_step_manual two_step_automated "
+           "ray_map_manual ray_map_automated (per-participant mean error, mm)\n";
+      for (int i = 0; i < r.participants; ++i) {
+        for (const auto& m : Gaze3dMethods())
+          for (const auto& t : Gaze3dTests()) f << r.per_participant_mm.at(m).at(t)[i] << ' ';
+        f << '\n';
+      }
+      auto g = Open(out / "fig_4_12.dat");
+      g << "# one_step two_step ray_map (manual then automated, per participant, mm)\n";
+      for (const auto& t : Gaze3dTests())
+        for (int i = 0; i < r.participants; ++i) {
+          for (const auto& m : Gaze3dMethods()) g << r.per_participant_mm.at(m).at(t)[i] << ' ';
+          g << '\n';
+        }
+    }
+    {
+      auto gp = Open(out / "plots.gp");
+      gp << "set terminal pngcairo size 900,520 font ',11'\n"
+            "set style data boxplot\nset style fill solid 0.3 border -1\n"
+            "set boxwidth 0.5\nset ylabel '3D gaze error (mm)'\nset grid ytics\n"
+            "set yrange [0:*]\nunset key\n"
+            "set output 'fig_4_11.png'\n"
+            "set title 'Manual vs automated robot control (cf. thesis fig 4.11)'\n"
+            "set xtics ('one-step\\nmanual' 1, 'one-step\\nautomated' 2, 'two-step\\nmanual' 3, "
+            "'two-step\\nautomated' 4, 'ray MAP\\nmanual' 5, 'ray MAP\\nautomated' 6)\n"
+            "plot for [i=1:6] 'fig_4_11.dat' using (i):i\n"
+            "set output 'fig_4_12.png'\n"
+            "set title 'Calibration methods, manual and automated tests (cf. thesis fig 4.12)'\n"
+            "set xtics ('one-step' 1, 'two-step' 2, 'ray MAP' 3)\n"
+            "plot for [i=1:3] 'fig_4_12.dat' using (i):i\n";
+    }
+    const std::string cmd =
+        fmt::format("cd '{}' && gnuplot plots.gp > gnuplot.log 2>&1", fs::absolute(out).string());
+    plots_ok = std::system(cmd.c_str()) == 0 && fs::exists(out / "fig_4_11.png");
+    if (!plots_ok) spdlog::warn("gnuplot failed (see {}/gnuplot.log): no PNG plots", out.string());
+  }
+
+  // --- index.html ----------------------------------------------------------------------------
+  auto h = Open(out / "index.html");
+  h << "<!doctype html><html><head><meta charset='utf-8'><title>3D gaze study</title>"
+       "<style>body{font-family:sans-serif;max-width:960px;margin:auto}table{border-collapse:"
+       "collapse}td,th{border:1px solid #999;padding:3px 8px;text-align:right}</style></head><body>"
+    << fmt::format(
+           "<h1>3D gaze accuracy study (thesis 4.3-4.7)</h1><p>{} synthetic participants, "
+           "seed {}; {} estimates invalid (skipped).</p>",
+           r.participants, r.seed, r.invalid_samples)
+    << "<h2>Table 4.3: 3D gaze error (mm)</h2><p>Mean &plusmn; sd over participants of each "
+       "participant's mean error on the test board.</p><table><tr><th>method</th><th>test</th>"
+       "<th>ours</th><th>thesis</th></tr>";
+  for (const auto& m : Gaze3dMethods())
+    for (const std::string t : {"manual", "automated", "combined"}) {
+      std::string thesis = "&mdash;";
+      if (ThesisTable43().count(m)) {
+        const auto& f = ThesisTable43().at(m).at(t);
+        thesis = fmt::format("{:.2f} &plusmn; {:.2f}", f.mean_mm, f.sd_mm);
+      }
+      h << "<tr><td>" << m << "</td><td>" << t << "</td><td>" << Fmt(j["methods"][m][t])
+        << "</td><td>" << thesis << "</td></tr>";
+    }
+  h << "</table><h2>Paired one-sided t-tests (&alpha; = 0.05)</h2><table><tr><th>H1</th><th>ours"
+       "</th><th>thesis</th></tr>";
+  for (const auto& [name, t] : r.t_tests) {
+    std::string thesis = "&mdash;";
+    if (ThesisTTests().count(name)) {
+      const auto& f = ThesisTTests().at(name);
+      thesis = fmt::format("t({}) = {:.4f}, p = {:.4f}", f.df, f.t, f.p);
+    }
+    const std::string ours = t ? fmt::format("t({}) = {:.4f}, p = {:.4f}{}", t->df, t->t,
+                                             t->p_one_sided, t->significant ? " (significant)" : "")
+                               : "undefined";
+    h << "<tr><td>" << name << "</td><td>" << ours << "</td><td>" << thesis << "</td></tr>";
+  }
+  h << "</table><h2>Hand-eye calibration (4.5)</h2><table><tr><th>PSM</th><th>positions</th><th>"
+       "tip noise (px)</th><th>transform error (mm)</th><th>residual to triangulated tips (mm)"
+       "</th><th>thesis (mm)</th></tr>";
+  for (int a = 0; a < 2; ++a)
+    h << fmt::format(
+        "<tr><td>PSM {}</td><td>{}</td><td>{:.2f}</td><td>{:.3f}</td><td>{:.3f}</td>"
+        "<td>{:.2f}</td></tr>",
+        a + 1, r.hand_eye[a].positions, r.hand_eye[a].tip_noise_px,
+        r.hand_eye[a].transform_error_mm, r.hand_eye[a].residual_mm, a == 0 ? 1.85 : 2.05);
+  h << "</table><p>Tip localisation: Gaussian pixel noise (no renderer in this tree). The thesis "
+       "figure is the residual to the triangulated tips.</p><h2>Depth-perception test (4.6)</h2>"
+       "<table><tr><th>depth</th><th>ours (mm)</th><th>thesis (mm)</th></tr>";
+  for (const auto& [z, v] : depth_by)
+    h << "<tr><td>" << z << " mm</td><td>" << Fmt(StatJson(v)) << "</td><td></td></tr>";
+  h << "<tr><td>all</td><td>" << Fmt(j["depth_test"]) << "</td><td>6.20 &plusmn; 3.60</td></tr>"
+    << "</table>";
+  if (plots_ok)
+    h << "<h2>Box plots</h2><img src='fig_4_11.png' alt='fig 4.11'><img src='fig_4_12.png' "
+         "alt='fig 4.12'>";
+  h << "<h2>Data</h2><ul><li><a href='summary.json'>summary.json</a></li><li><a "
+       "href='samples.csv'>samples.csv</a> (every estimate)</li><li><a href='per_participant.csv'>"
+       "per_participant.csv</a></li><li><a href='depth_test.csv'>depth_test.csv</a></li><li><a "
+       "href='hand_eye.csv'>hand_eye.csv</a></li></ul></body></html>\n";
+  spdlog::info("3D gaze study: {} participants, report in {}", r.participants, out.string());
+  for (const auto& m : Gaze3dMethods())
+    spdlog::info("  {:9s} manual {} | automated {} mm", m,
+                 fmt::format("{:.2f}", j["methods"][m]["manual"]["mean_mm"].get<double>()),
+                 fmt::format("{:.2f}", j["methods"][m]["automated"]["mean_mm"].get<double>()));
+  return 0;
+}
+
+}  // namespace purkinje::eval

@@ -1,0 +1,59 @@
+# The 3D gaze accuracy protocol of thesis 4.3 / 4.5-4.7, as run by `purkinje study gaze3d`.
+# Parameters the thesis does not give are ours and say so. Frames: endoscope (left camera) frame,
+# mm, +z into the scene. Participants: scenes/gaze3d/participants.yaml; estimators:
+# scenes/gaze3d/default.yaml; endoscope: scenes/endoscope/stereo_default.yaml.
+samples_per_target: 30        # 100 Hz tracker, 0.3 s of the 2 s hold (thesis 4.3: "two seconds")
+
+# The two 9-position boards of figure 4.8 (3 rows x 3 columns at varying heights). The figure is
+# missing from the text: these positions are ours (same as core/gaze3d/gaze3d_test_scene.h).
+calibration_board_mm:
+  - [-9.10, -7.28, 65.00]
+  - [0.00, -10.64, 95.00]
+  - [15.75, -12.60, 112.50]
+  - [-14.35, 0.00, 102.50]
+  - [0.00, 0.00, 80.00]
+  - [9.45, 0.00, 67.50]
+  - [-16.10, 12.88, 115.00]
+  - [0.00, 9.80, 87.50]
+  - [14.00, 11.20, 100.00]
+test_board_mm:
+  - [-5.20, -6.70, 65.00]
+  - [2.67, -9.17, 89.00]
+  - [14.42, -10.61, 103.00]
+  - [-7.60, -1.43, 95.00]
+  - [2.31, -1.16, 77.00]
+  - [9.38, -1.00, 67.00]
+  - [-8.40, 7.67, 105.00]
+  - [2.49, 6.06, 83.00]
+  - [13.02, 6.79, 93.00]
+
+# Manual test (4.3): the participant drives PSM 1 to each label. Ours: the tool stops near the
+# label (placement sd per axis; the truth is the kinematic tip, so this only moves the target),
+# trembles while held (hand tremor ~0.5 mm sd through the 1:5 motion scale of
+# scenes/dvrk/teleop.yaml), and the head moves between holds, which shifts both eyes' PG vectors
+# alike (0.3 px PG ~ 5 screen px ~ 0.25 deg per hold).
+manual:
+  placement_sd_mm: 1.5
+  tool_tremor_sd_mm: 0.1
+  head_shift_pg_sd_px: 0.3
+
+# Hand-eye calibration per PSM (3.6.3, 4.5): 30 tool positions in view at 60-120 mm. The tip is
+# located in both images; the OSMesa renderer is not in this tree, so the localisation error is
+# a stated noise model: Gaussian, per image and axis (0.5 px: an automatic detector; the thesis
+# clicked tips by hand, about 2 px).
+hand_eye:
+  positions: 30
+  tip_noise_px: 0.5
+  depth_range_mm: [60.0, 120.0]
+  # T_endoscope_from_psm of each arm (ours): endoscope above the RCMs, looking down at them.
+  psm1: {rotation_x_rad: 3.14159265358979, rotation_y_rad: 0.35, translation_mm: [-40.0, 10.0, -40.0]}
+  psm2: {rotation_x_rad: 3.14159265358979, rotation_y_rad: -0.35, translation_mm: [40.0, 10.0, -40.0]}
+
+# Depth-perception test (4.6): the plate end (held by PSM 2) at these depths; the participant
+# drives PSM 1 to the same depth. Error = |P1_tip - P_plate| (eq 4.2/4.3) in the endoscope frame
+# through each arm's calibrated hand-eye transform. Ours: the plate end 8 mm right of the axis,
+# the tip placed beside it with a lateral hand error (sd per axis).
+depth_test:
+  depths_mm: [90.0, 75.0, 60.0]
+  lateral_offset_mm: 8.0
+  lateral_sd_mm: 0.5
