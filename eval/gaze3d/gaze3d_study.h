@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "core/config/yaml_config.h"
-#include "eval/stats/t_test.h"
+#include "eval/stats/student_t.h"
 
 namespace purkinje::eval {
 

@@ -185,11 +185,13 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
             "set title 'Manual vs automated robot control (cf. thesis fig 4.11)'\n"
             "set xtics ('one-step\\nmanual' 1, 'one-step\\nautomated' 2, 'two-step\\nmanual' 3, "
             "'two-step\\nautomated' 4, 'ray MAP\\nmanual' 5, 'ray MAP\\nautomated' 6)\n"
+            "set xrange [0.5:6.5]\n"
             "plot for [i=1:6] 'fig_4_11.dat' using (i):i\n"
             "set output 'fig_4_12.png'\n"
             "set title 'Calibration methods, manual and automated tests (cf. thesis fig 4.12)'\n"
             "set xtics ('one-step' 1, 'two-step' 2, 'ray MAP' 3)\n"
-            "plot for [i=1:3] 'fig_4_12.dat' using (i):i\n";
+            "set xrange [0.5:3.5]\n"
+            "plot for [i=1:3] 'fig_4_12.dat' using (i):i\nunset output\n";
     }
     const std::string cmd =
         fmt::format("cd '{}' && gnuplot plots.gp > gnuplot.log 2>&1", fs::absolute(out).string());

@@ -1,4 +1,5 @@
-#include "eval/stats/t_test.h"
+// (Named student_t, not t_test: the build globs "*_test.cc" as tests.)
+#include "eval/stats/student_t.h"
 
 #include <cmath>
 #include <limits>

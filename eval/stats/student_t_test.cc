@@ -1,4 +1,4 @@
-#include "eval/stats/t_test.h"
+#include "eval/stats/student_t.h"
 
 #include <gtest/gtest.h>
 
