@@ -1,0 +1,92 @@
+// `purkinje study gaze2d`: the end-to-end 2D gaze accuracy study (thesis 4.2 / 4.4, tables
+// 4.1 and 4.2) on simulated participants; see eval/gaze2d/gaze2d_study.h.
+//
+//   purkinje study gaze2d --participants N --seed S --out DIR [--full] [--frame-stride K]
+//       [--mappings a,b] [--calibrations 5,9,16] [--head-slip-scale X] [--gain-scale X]
+//       [--study FILE] [--no-plots]
+//
+// Defaults come from scenes/study/gaze2d.yaml; --full selects its full_participants and
+// full_frame_stride. Writes DIR/index.html, summary.json and the CSVs, prints the table.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+
+#include "app/command_registry.h"
+#include "eval/gaze2d/gaze2d_report.h"
+#include "eval/gaze2d/gaze2d_study.h"
+
+namespace purkinje::app {
+namespace {
+
+struct StudyGaze2dArgs {
+  int participants = 0;  // 0: not given (the study file decides); likewise below
+  uint64_t seed = 1;
+  std::string out;
+  bool full = false;
+  int frame_stride = 0;
+  std::vector<std::string> mappings;
+  std::vector<int> calibrations;
+  double head_slip_scale = -1;
+  double gain_scale = -1;
+  std::string study;
+  bool no_plots = false;
+};
+
+int RunStudyGaze2d(const StudyGaze2dArgs& a) {
+  eval::Gaze2dStudyOptions o = eval::Gaze2dStudyOptions::Defaults();
+  if (!a.study.empty()) o.ReadStudyFile(a.study, PURKINJE_SOURCE_DIR);
+  if (a.full) o.SelectFull();
+  if (a.participants != 0) o.participants = a.participants;
+  if (a.frame_stride != 0) o.frame_stride = a.frame_stride;
+  if (!a.mappings.empty()) o.mappings = a.mappings;
+  if (!a.calibrations.empty()) o.calibration_sizes = a.calibrations;
+  if (a.head_slip_scale >= 0) o.head_slip_scale = a.head_slip_scale;
+  if (a.gain_scale >= 0) {
+    if (a.gain_scale == 0) throw std::invalid_argument("--gain-scale must be positive");
+    o.sensor_gain_scale = a.gain_scale;
+  }
+  o.seed = a.seed;
+  if (o.participants < 1) throw std::invalid_argument("--participants must be at least 1");
+  if (o.frame_stride < 1) throw std::invalid_argument("--frame-stride must be at least 1");
+  fmt::print("2D gaze study: {} participants, seed {}, calibrations {}, every {}th frame -> {}\n",
+             o.participants, o.seed, fmt::join(o.calibration_sizes, "/"), o.frame_stride, a.out);
+  const eval::Gaze2dStudyResult r =
+      eval::RunGaze2dStudy(o, [](const std::string& line) { fmt::print("  {}\n", line); });
+  const eval::Gaze2dReportFiles files = eval::WriteGaze2dReport(r, a.out, !a.no_plots);
+  for (const std::string& w : files.warnings) spdlog::warn("{}", w);
+  fmt::print("\n{}", eval::FormatGaze2dTable(r));
+  fmt::print("report: {}/index.html, {}/summary.json ({} files)\n", a.out, a.out,
+             files.written.size());
+  return 0;
+}
+
+const CommandRegistrar kStudy(
+    "study", "Run an evaluation study on simulated participants (gaze2d)",
+    [](CLI::App& c) -> CommandRun {
+      auto a = std::make_shared<StudyGaze2dArgs>();
+      c.require_subcommand(1);
+      CLI::App* g = c.add_subcommand(
+          "gaze2d", "2D gaze accuracy: 5/9/16-point calibrations, 9-point test (tables 4.1/4.2)");
+      g->add_option("--participants", a->participants,
+                    "Number of participants (default: study file)");
+      g->add_option("--seed", a->seed, "Population and simulation seed")->capture_default_str();
+      g->add_option("--out", a->out, "Output directory")->required();
+      g->add_flag("--full", a->full,
+                  "The full study (study file's full_participants, every frame)");
+      g->add_option("--frame-stride", a->frame_stride, "Render every K-th camera frame");
+      g->add_option("--mappings", a->mappings, "Mappings (default: study file)")->delimiter(',');
+      g->add_option("--calibrations", a->calibrations, "Calibration sizes, e.g. 9 or 5,9,16")
+          ->delimiter(',');
+      g->add_option("--head-slip-scale", a->head_slip_scale, "Scale head slip (condition)");
+      g->add_option("--gain-scale", a->gain_scale, "Scale the sensor gain (condition)");
+      g->add_option("--study", a->study, "Study file (default scenes/study/gaze2d.yaml)");
+      g->add_flag("--no-plots", a->no_plots, "Do not run gnuplot");
+      return [a] { return RunStudyGaze2d(*a); };
+    });
+
+}  // namespace
+}  // namespace purkinje::app

@@ -1,0 +1,479 @@
+#include "eval/gaze2d/gaze2d_study.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+
+#include "core/detect/glint_projection.h"
+#include "core/detect/pupil_detector.h"
+#include "core/gaze2d/calibration_targets.h"
+#include "core/gaze2d/gaze2d_estimator.h"
+#include "core/gaze2d/gaze2d_tracker_config.h"
+#include "core/gaze2d/gaze_calibration.h"
+#include "core/gaze2d/gaze_error.h"
+#include "core/gaze2d/guestrin_gaze_mapper.h"
+#include "core/gaze2d/pog_filter.h"
+#include "core/gaze2d/regression_gaze_mapper.h"
+#include "core/tracker/eye_tracker.h"
+#include "sim/console/stereo_viewer.h"
+#include "sim/participant/gaze_behaviour.h"
+#include "sim/participant/participant.h"
+#include "sim/participant/seeded_random.h"
+#include "sim/render/camera_frame.h"
+#include "sim/scene/eye_rig_loader.h"
+
+namespace purkinje::eval {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// core/gaze2d puts screen px (0,0) at the centre of the top-left pixel; the simulated console
+// (sim/console/stereo_viewer.h) at its top-left corner. The study works in the core convention
+// and shifts by half a pixel where it talks to the simulator.
+const Eigen::Vector2d kSimFromCorePx(0.5, 0.5);
+
+sim::EyeSide SimSide(EyeSide e) {
+  return e == EyeSide::kLeft ? sim::EyeSide::kLeft : sim::EyeSide::kRight;
+}
+
+std::string Resolve(const std::string& path, const std::string& base_dir) {
+  if (path.empty() || std::filesystem::path(path).is_absolute() || base_dir.empty()) return path;
+  return (std::filesystem::path(base_dir) / path).string();
+}
+
+// One mapping as configured: its name and a prototype (unfitted) per eye.
+struct MappingSpec {
+  std::string name;
+  std::unique_ptr<GazeMapper> proto[2];  // index: EyeSide
+};
+
+// The frames of one eye in one session, tracked.
+struct TrackedFrame {
+  int frame_index = 0;
+  EyeFeatures features;
+  std::optional<Eigen::Vector2d> true_gaze_px;  // core px
+};
+
+EyeFeatures FeaturesOf(const EyeFrameResult& r, const std::vector<std::string>& led_ids,
+                       double time_s) {
+  EyeFeatures f;
+  f.timestamp_s = time_s;
+  if (r.pupil) f.pupil_px = r.pupil->center_px;
+  f.glints_px.assign(led_ids.size(), std::nullopt);
+  for (const IdentifiedGlint& g : r.glints) {
+    const auto it = std::find(led_ids.begin(), led_ids.end(), g.led);
+    if (it != led_ids.end()) f.glints_px[it - led_ids.begin()] = g.px;
+  }
+  return f;
+}
+
+double SampleSd(const std::vector<double>& v, double mean) {
+  if (v.size() < 2) return v.empty() ? kNaN : 0.0;
+  double s = 0;
+  for (double x : v) s += (x - mean) * (x - mean);
+  return std::sqrt(s / (v.size() - 1));
+}
+
+double Mean(const std::vector<double>& v) {
+  if (v.empty()) return kNaN;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / v.size();
+}
+
+}  // namespace
+
+const char* ToString(EstimateStatus s) {
+  switch (s) {
+    case EstimateStatus::kValid:
+      return "valid";
+    case EstimateStatus::kMissing:
+      return "missing";
+    case EstimateStatus::kOffscreen:
+      return "offscreen";
+  }
+  return "?";
+}
+
+Gaze2dStudyOptions Gaze2dStudyOptions::Defaults() {
+  const std::string src = PURKINJE_SOURCE_DIR;
+  Gaze2dStudyOptions o;
+  o.study_file = src + "/scenes/study/gaze2d.yaml";
+  o.ReadStudyFile(o.study_file, src);
+  return o;
+}
+
+void Gaze2dStudyOptions::ReadStudyFile(const std::string& path, const std::string& base_dir) {
+  const ConfigNode root = ConfigNode::LoadFile(path);
+  study_file = path;
+  participants =
+      static_cast<int>(root["participants"].Checked(root.Get<int>("participants"), 1, 10000));
+  frame_stride =
+      static_cast<int>(root["frame_stride"].Checked(root.Get<int>("frame_stride"), 1, 100));
+  full_participants = static_cast<int>(
+      root["full_participants"].Checked(root.Get<int>("full_participants"), 1, 10000));
+  full_frame_stride = static_cast<int>(
+      root["full_frame_stride"].Checked(root.Get<int>("full_frame_stride"), 1, 100));
+  render_samples_per_pixel = static_cast<int>(
+      root["render_samples_per_pixel"].Checked(root.Get<int>("render_samples_per_pixel"), 1, 64));
+  calibration_sizes.clear();
+  for (double n : root["calibration_sizes"].AsNumbers())
+    calibration_sizes.push_back(static_cast<int>(root["calibration_sizes"].Checked(n, 1, 100)));
+  const ConfigNode test = root["test"];
+  test_settle_s = test["settle_s"].Checked(test.Get<double>("settle_s"), 0.0, 10.0);
+  test_tail_s = test["tail_s"].Checked(test.Get<double>("tail_s"), 0.0, 10.0);
+  pog_filter = test.Get<bool>("pog_filter");
+  const ConfigNode conditions = root["conditions"];
+  head_slip_scale =
+      conditions["head_slip_scale"].Checked(conditions.Get<double>("head_slip_scale"), 0.0, 100.0);
+  sensor_gain_scale = conditions["sensor_gain_scale"].Checked(
+      conditions.Get<double>("sensor_gain_scale"), 0.01, 100.0);
+  mappings.clear();
+  const ConfigNode m = root["mappings"];
+  for (size_t i = 0; i < m.Size(); ++i) mappings.push_back(m.At(i).As<std::string>());
+  thesis_reference = nlohmann::json::object();
+  if (root.Has("thesis_reference")) {
+    const ConfigNode ref = root["thesis_reference"];
+    for (const char* unit : {"px", "deg"})
+      for (const char* eye : {"right", "left"})
+        for (const char* n : {"5", "9", "16"}) {
+          const std::vector<double> v = ref[unit][eye][n].AsNumbers(2);
+          thesis_reference[unit][eye][n] = v;
+        }
+  }
+  const ConfigNode f = root["files"];
+  console_file = Resolve(f.Get<std::string>("console"), base_dir);
+  population_file = Resolve(f.Get<std::string>("population"), base_dir);
+  scene_file = Resolve(f.Get<std::string>("hardware_scene"), base_dir);
+  tracker_file = Resolve(f.Get<std::string>("tracker"), base_dir);
+  gaze2d_file = Resolve(f.Get<std::string>("gaze2d"), base_dir);
+  protocol_file = Resolve(f.Get<std::string>("protocol"), base_dir);
+}
+
+nlohmann::json Gaze2dStudyOptions::ToJson() const {
+  return {{"participants", participants},
+          {"seed", seed},
+          {"calibration_sizes", calibration_sizes},
+          {"frame_stride", frame_stride},
+          {"render_samples_per_pixel", render_samples_per_pixel},
+          {"head_slip_scale", head_slip_scale},
+          {"sensor_gain_scale", sensor_gain_scale},
+          {"test_settle_s", test_settle_s},
+          {"test_tail_s", test_tail_s},
+          {"pog_filter", pog_filter},
+          {"mappings", mappings},
+          {"files",
+           {{"study", study_file},
+            {"console", console_file},
+            {"population", population_file},
+            {"hardware_scene", scene_file},
+            {"tracker", tracker_file},
+            {"gaze2d", gaze2d_file},
+            {"protocol", protocol_file}}}};
+}
+
+ErrorStats StatsOf(const std::vector<TestSample>& samples) {
+  ErrorStats s;
+  std::vector<double> px, deg;
+  for (const TestSample& t : samples) {
+    ++s.total;
+    if (t.status == EstimateStatus::kMissing) ++s.missing;
+    if (t.status == EstimateStatus::kOffscreen) ++s.offscreen;
+    if (t.status != EstimateStatus::kValid) continue;
+    ++s.valid;
+    px.push_back(t.error_px);
+    deg.push_back(t.error_deg);
+  }
+  s.mean_px = Mean(px);
+  s.sd_px = SampleSd(px, s.mean_px);
+  s.mean_deg = Mean(deg);
+  s.sd_deg = SampleSd(deg, s.mean_deg);
+  return s;
+}
+
+std::vector<AggregateCell> AggregateCells(const std::vector<SessionCell>& cells,
+                                          const std::vector<std::string>& mappings,
+                                          const std::vector<int>& calibration_sizes) {
+  std::vector<AggregateCell> out;
+  for (const std::string& m : mappings)
+    for (int n : calibration_sizes)
+      for (EyeSide eye : {EyeSide::kRight, EyeSide::kLeft}) {
+        AggregateCell a;
+        a.mapping = m;
+        a.calibration_points = n;
+        a.eye = eye;
+        std::vector<double> px, deg;
+        int invalid = 0;
+        for (const SessionCell& c : cells) {
+          if (c.mapping != m || c.calibration_points != n || c.eye != eye) continue;
+          a.calibrations_refused += c.calibration_accepted ? 0 : 1;
+          a.total += c.test.total;
+          a.valid += c.test.valid;
+          invalid += c.test.missing + c.test.offscreen;
+          if (!c.calibration_accepted || c.test.valid == 0) continue;
+          ++a.participants_used;
+          px.push_back(c.test.mean_px);
+          deg.push_back(c.test.mean_deg);
+        }
+        a.mean_px = Mean(px);
+        a.sd_px = SampleSd(px, a.mean_px);
+        a.mean_deg = Mean(deg);
+        a.sd_deg = SampleSd(deg, a.mean_deg);
+        a.invalid_fraction = a.total ? static_cast<double>(invalid) / a.total : 0.0;
+        out.push_back(a);
+      }
+  return out;
+}
+
+GuestrinSetup GuestrinSetupFromScene(const sim::StereoScene& scene, const sim::StereoViewer& viewer,
+                                     EyeSide eye) {
+  const sim::EyeSide side = SimSide(eye);
+  const sim::EyeRig& rig = scene.Rig(side);
+  const sim::ViewerScreen& vs = viewer.screen(side);
+  GuestrinSetup s;
+  s.camera = rig.camera;
+  for (const auto& led : rig.leds)
+    s.leds_cam_mm.push_back(rig.T_cam_from_head * led.position_head_mm);
+  s.screen.width_px = vs.width_px;
+  s.screen.height_px = vs.height_px;
+  s.screen.width_mm = vs.width_mm;
+  s.screen.height_mm = vs.height_mm;
+  s.screen.viewing_distance_mm = viewer.viewing_distance_mm();
+  // Screen frame of the model: origin at the centre of pixel (0,0) (sim px (0.5, 0.5)), x and y
+  // along the pixel axes, z = x cross y into the screen.
+  const Eigen::Vector3d o = viewer.ScreenPxToHead(side, kSimFromCorePx);
+  const Eigen::Vector3d ex =
+      (viewer.ScreenPxToHead(side, kSimFromCorePx + Eigen::Vector2d(1, 0)) - o).normalized();
+  Eigen::Vector3d ey = viewer.ScreenPxToHead(side, kSimFromCorePx + Eigen::Vector2d(0, 1)) - o;
+  ey = (ey - ey.dot(ex) * ex).normalized();
+  Eigen::Isometry3d T_head_from_screen = Eigen::Isometry3d::Identity();
+  T_head_from_screen.linear().col(0) = ex;
+  T_head_from_screen.linear().col(1) = ey;
+  T_head_from_screen.linear().col(2) = ex.cross(ey);
+  T_head_from_screen.translation() = o;
+  s.T_cam_from_screen = rig.T_cam_from_head * T_head_from_screen;
+  // The eye sits about where the camera looks: start the cornea search at the distance from
+  // the camera to the nominal cornea centre (head origin + 5.3 mm forward, reference.md).
+  s.nominal_eye_distance_mm = (rig.T_cam_from_head * Eigen::Vector3d(0, 0, 5.3)).norm();
+  return s;
+}
+
+Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
+                                 const std::function<void(const std::string&)>& progress) {
+  if (options.participants < 1) throw std::invalid_argument("participants must be at least 1");
+  if (options.frame_stride < 1) throw std::invalid_argument("frame_stride must be at least 1");
+  const sim::StereoViewer viewer = sim::StereoViewer::LoadFile(options.console_file);
+  const sim::PopulationModel population = sim::PopulationModel::LoadFile(options.population_file);
+  const sim::StereoScene scene = sim::LoadStereoScene(options.scene_file);
+  const Gaze2dProtocol protocol = Gaze2dProtocol::LoadFile(options.protocol_file);
+  const ConfigNode tracker_root = ConfigNode::LoadFile(options.tracker_file);
+  const TrackerParams tracker_params = LoadTrackerParams(tracker_root);
+  const CorneaSphere cornea = LoadCorneaSphere(tracker_root);
+  const std::unique_ptr<PupilDetector> detector =
+      MakePupilDetector("final", LoadPupilParams(tracker_root));
+  const Gaze2dTrackerConfig gaze_config = Gaze2dTrackerConfig::LoadFile(options.gaze2d_file);
+  const CalibrationOptions& calib_options = gaze_config.calibration;
+  PogFilterOptions pog = gaze_config.pog_filter;
+  // The filter window is given in camera frames (n = 10 at 100 Hz); at a reduced study frame
+  // rate it keeps its duration.
+  pog.window = std::max(
+      1, static_cast<int>(std::lround(static_cast<double>(pog.window) / options.frame_stride)));
+
+  // Mappings by name, configured by gaze2d.yaml (mappings); the Guestrin model gets each
+  // eye's camera, LEDs and screen pose from the scene and the console.
+  const std::vector<std::string>& names = options.mappings;
+  if (names.empty()) throw std::invalid_argument("no mappings selected");
+  std::vector<MappingSpec> specs;
+  for (const std::string& name : names) {
+    MappingSpec spec;
+    spec.name = name;
+    for (EyeSide eye : {EyeSide::kLeft, EyeSide::kRight}) {
+      std::unique_ptr<GazeMapper>& p = spec.proto[static_cast<int>(eye)];
+      if (name == "guestrin") {
+        p = std::make_unique<GuestrinGazeMapper>(
+            gaze_config.GuestrinOptions(GuestrinSetupFromScene(scene, viewer, eye)));
+      } else if (name == "thesis_polynomial") {
+        p = std::make_unique<RegressionGazeMapper>(gaze_config.thesis_polynomial);
+      } else if (name == "ridge_cubic") {
+        p = std::make_unique<RegressionGazeMapper>(gaze_config.ridge_cubic);
+      } else {
+        throw std::invalid_argument(
+            fmt::format("unknown mapping '{}' (thesis_polynomial, ridge_cubic or guestrin)", name));
+      }
+    }
+    specs.push_back(std::move(spec));
+  }
+
+  // Glint templates and LED ids per eye, from the scene (as `purkinje track` does).
+  std::vector<std::string> led_ids[2];
+  std::optional<GlintTemplate> templates[2];
+  for (EyeSide eye : {EyeSide::kLeft, EyeSide::kRight}) {
+    const sim::EyeRig& rig = scene.Rig(SimSide(eye));
+    std::vector<Eigen::Vector3d> pos;
+    for (const auto& led : rig.leds) {
+      led_ids[static_cast<int>(eye)].push_back(led.id);
+      pos.push_back(led.position_head_mm);
+    }
+    templates[static_cast<int>(eye)] = ProjectGlintTemplate(
+        rig.camera, rig.T_cam_from_head, led_ids[static_cast<int>(eye)], pos, cornea);
+  }
+
+  Gaze2dStudyResult result;
+  result.options = options;
+  result.mappings = names;
+  const ScreenGeometry& screen = protocol.screen;
+  sim::CameraFrameOptions frame_options;
+  frame_options.render.samples_per_pixel = options.render_samples_per_pixel;
+  frame_options.gain_scale = options.sensor_gain_scale;
+
+  for (int pi = 0; pi < options.participants; ++pi) {
+    sim::Participant participant = population.Sample(options.seed, pi);
+    participant.behaviour.head_slip.sd_mm *= options.head_slip_scale;
+    participant.behaviour.head_slip.yaw_sd_deg *= options.head_slip_scale;
+    for (int n_points : options.calibration_sizes) {
+      const auto t0 = Clock::now();
+      const uint64_t session_seed =
+          sim::MixSeed(sim::MixSeed(options.seed, static_cast<uint64_t>(pi)), n_points);
+      const TargetSequence calib = protocol.CalibrationSequence(n_points, 0.0);
+      const TargetSequence test = protocol.TestSequence(calib.end_s());
+      std::vector<sim::TargetInterval> schedule;
+      for (const TargetSequence* seq : {&calib, &test})
+        for (const TargetPresentation& t : seq->targets)
+          schedule.emplace_back(t.onset_s, t.offset_s, t.position_px + kSimFromCorePx);
+      sim::GazeSimOptions gopt;
+      gopt.frame_rate_hz = scene.right.frame_rate_hz;
+      gopt.initial_px = Eigen::Vector2d(screen.width_px / 2.0, screen.height_px / 2.0);
+      const std::vector<sim::GazeFrame> frames =
+          sim::SimulateGaze(viewer, participant, schedule, gopt, sim::MixSeed(session_seed, 1));
+
+      for (EyeSide eye : {EyeSide::kRight, EyeSide::kLeft}) {
+        const int e = static_cast<int>(eye);
+        const sim::EyeSide side = SimSide(eye);
+        EyeTracker tracker(tracker_params, *detector, templates[e], led_ids[e]);
+        std::vector<TrackedFrame> tracked;
+        for (const sim::GazeFrame& gf : frames) {
+          if (gf.index % options.frame_stride != 0) continue;
+          const auto r0 = Clock::now();
+          const sim::CameraFrame cf = sim::RenderCameraFrame(
+              scene, side, participant.eye(side), gf.eye(side), frame_options,
+              sim::MixSeed(sim::MixSeed(session_seed, 10 + e), static_cast<uint64_t>(gf.index)));
+          const auto r1 = Clock::now();
+          const EyeFrameResult tr = tracker.Process(cf.image);
+          const auto r2 = Clock::now();
+          result.timing.render_s += Seconds(r0, r1);
+          result.timing.track_s += Seconds(r1, r2);
+          ++result.timing.eye_frames;
+          TrackedFrame t;
+          t.frame_index = gf.index;
+          t.features = FeaturesOf(tr, led_ids[e], gf.time_s);
+          if (gf.gaze_px(side))
+            t.true_gaze_px = Eigen::Vector2d(*gf.gaze_px(side) - kSimFromCorePx);
+          ++result.tracked_frames;
+          result.frames_with_pupil += t.features.pupil_px.has_value();
+          result.frames_with_all_glints +=
+              t.features.VisibleGlintCount() == static_cast<int>(led_ids[e].size());
+          tracked.push_back(std::move(t));
+        }
+
+        // Calibration recordings: every frame shown during each calibration target.
+        std::vector<TargetRecording> recordings;
+        for (const TargetPresentation& target : calib.targets) {
+          TargetRecording rec;
+          rec.target = target;
+          for (const TrackedFrame& t : tracked)
+            if (t.features.timestamp_s >= target.onset_s &&
+                t.features.timestamp_s < target.offset_s)
+              rec.frames.push_back(t.features);
+          recordings.push_back(std::move(rec));
+        }
+
+        for (const MappingSpec& spec : specs) {
+          const auto m0 = Clock::now();
+          GazeCalibration cal =
+              RunGazeCalibration(recordings, spec.proto[e]->CloneUnfitted(), calib_options);
+          SessionCell cell;
+          cell.participant = pi;
+          cell.calibration_points = n_points;
+          cell.mapping = spec.name;
+          cell.eye = eye;
+          cell.calibration_accepted = cal.accepted;
+          cell.refusal_reason = cal.refusal_reason;
+          cell.calibration_mean_residual_px = cal.mean_residual_px;
+          cell.fit_details = cal.fit.details;
+          // The run-time estimator (mapper + eq 3.28 filter) sees every test frame in order, so
+          // the filter resets on the saccades between targets.
+          std::optional<Gaze2dEstimator> estimator;
+          if (cal.accepted) estimator.emplace(std::move(cal.mapper), pog, screen);
+          std::vector<TestSample> cell_samples;
+          for (const TrackedFrame& t : tracked) {
+            const double ts = t.features.timestamp_s;
+            const std::optional<int> ti = test.TargetAt(ts);
+            if (!ti) continue;
+            std::optional<Eigen::Vector2d> est;
+            if (estimator) {
+              const PogEstimate pe = estimator->Update(t.features);
+              est = options.pog_filter ? pe.filtered_px : pe.raw_px;
+            }
+            const TargetPresentation& target = test.targets[*ti];
+            if (ts < target.onset_s + options.test_settle_s ||
+                ts >= target.offset_s - options.test_tail_s)
+              continue;
+            TestSample s;
+            s.participant = pi;
+            s.calibration_points = n_points;
+            s.mapping = spec.name;
+            s.eye = eye;
+            s.target_index = target.index;
+            s.time_s = ts;
+            s.target_px = target.position_px;
+            s.estimate_px = est;
+            s.true_gaze_px = t.true_gaze_px;
+            if (!est) {
+              s.status = EstimateStatus::kMissing;
+            } else if (!screen.Contains(*est)) {
+              s.status = EstimateStatus::kOffscreen;  // 4.4: invalid, removed
+            } else {
+              s.status = EstimateStatus::kValid;
+              s.error_px = GazeErrorPx(*est, target.position_px);
+              s.error_deg = GazeErrorDeg(*est, target.position_px, screen);  // eq 4.1
+            }
+            cell_samples.push_back(s);
+          }
+          result.timing.map_s += Seconds(m0, Clock::now());
+          cell.test = StatsOf(cell_samples);
+          std::map<int, std::vector<TestSample>> by_target;
+          for (const TestSample& s : cell_samples) by_target[s.target_index].push_back(s);
+          for (const auto& [k, v] : by_target) cell.per_target[k] = StatsOf(v);
+          result.cells.push_back(cell);
+          result.samples.insert(result.samples.end(), cell_samples.begin(), cell_samples.end());
+        }
+      }
+      result.timing.total_s += Seconds(t0, Clock::now());
+      if (progress) {
+        std::string line = fmt::format("participant {} calibration {:2d}:", pi, n_points);
+        for (const SessionCell& c : result.cells) {
+          if (c.participant != pi || c.calibration_points != n_points) continue;
+          line +=
+              c.calibration_accepted
+                  ? fmt::format(" {}/{} {:.2f} deg", c.mapping, EyeSideName(c.eye), c.test.mean_deg)
+                  : fmt::format(" {}/{} refused", c.mapping, EyeSideName(c.eye));
+        }
+        progress(line);
+      }
+    }
+  }
+  result.aggregate = AggregateCells(result.cells, names, options.calibration_sizes);
+  return result;
+}
+
+}  // namespace purkinje::eval

@@ -1,0 +1,40 @@
+# The end-to-end 2D gaze study (`purkinje study gaze2d`, eval/gaze2d/gaze2d_study.h): thesis
+# 4.2 / 4.4, tables 4.1 and 4.2. This file holds the default (fast) run; `--full` and the
+# command-line flags override participants and frame_stride.
+
+participants: 2               # default run; --full uses full_participants
+full_participants: 10         # the thesis kept ten of its eleven users (4.4)
+frame_stride: 4               # render every 4th camera frame (25 Hz of the 100 Hz camera)
+full_frame_stride: 1          # --full: every camera frame
+render_samples_per_pixel: 1   # ray-tracer anti-aliasing (edges); 1 keeps the study fast
+calibration_sizes: [5, 9, 16] # thesis 3.5
+
+test:                         # thesis 4.2: the 9-point test, 3 s per target
+  # The thesis does not say which test frames it scored. We score from settle_s after onset
+  # (latency + saccade + settling, as for calibration samples) to tail_s before offset.
+  settle_s: 0.8
+  tail_s: 0.1
+  pog_filter: true            # eq 3.28 (scenes/tracker/gaze2d.yaml pog_filter), every mapping
+
+conditions:                   # simulator knobs the study can turn (see the report)
+  head_slip_scale: 1.0        # x each participant's head slip sd (scenes/population)
+  sensor_gain_scale: 1.0      # x the rig's sensor gain (more gain, more read-noise-free signal)
+
+# Thesis pipeline first; configured in scenes/tracker/gaze2d.yaml (mappings).
+mappings: [thesis_polynomial, ridge_cubic, guestrin]
+
+thesis_reference:             # tables 4.1 and 4.2 (mean +- SD over ten users)
+  px:
+    right: {"5": [49.32, 16.37], "9": [32.73, 11.90], "16": [31.19, 12.31]}
+    left:  {"5": [47.93, 15.91], "9": [26.61, 9.98],  "16": [30.37, 11.45]}
+  deg:
+    right: {"5": [2.96, 0.90], "9": [2.03, 0.59], "16": [2.31, 1.43]}
+    left:  {"5": [2.91, 0.80], "9": [1.73, 0.68], "16": [2.14, 1.08]}
+
+files:                        # relative to the source tree
+  console: scenes/console/da_vinci_standard.yaml
+  population: scenes/population/default.yaml
+  hardware_scene: scenes/hardware/v3.yaml
+  tracker: scenes/tracker/default.yaml
+  gaze2d: scenes/tracker/gaze2d.yaml
+  protocol: scenes/protocol/gaze2d.yaml
