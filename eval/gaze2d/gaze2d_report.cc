@@ -269,15 +269,15 @@ Gaze2dReportFiles WriteGaze2dReport(const Gaze2dStudyResult& r, const std::strin
     // Error per target (mean deg, pooled over participants and eyes).
     const auto per_target = PerTarget(r, n);
     std::string pdat = "# target";
-    for (const std::string& m : r.mappings) pdat += " " + m;
+    for (const std::string& m : r.mappings) pdat += fmt::format(" {}", m);
     pdat += "\n";
     for (const auto& [k, by_m] : per_target) {
       pdat += std::to_string(k);
       for (const std::string& m : r.mappings) {
         const auto it = by_m.find(m);
-        pdat += " " + ((it != by_m.end() && std::isfinite(it->second.mean_deg))
-                           ? fmt::format("{:.4f}", it->second.mean_deg)
-                           : std::string("NaN"));
+        pdat += (it != by_m.end() && std::isfinite(it->second.mean_deg))
+                    ? fmt::format(" {:.4f}", it->second.mean_deg)
+                    : std::string(" NaN");
       }
       pdat += "\n";
     }
@@ -299,7 +299,7 @@ Gaze2dReportFiles WriteGaze2dReport(const Gaze2dStudyResult& r, const std::strin
 
     // Error distribution: fraction of valid estimates per 0.1 deg bin.
     std::string hdat = "# bin_deg";
-    for (const std::string& m : r.mappings) hdat += " " + m;
+    for (const std::string& m : r.mappings) hdat += fmt::format(" {}", m);
     hdat += "\n";
     std::map<std::string, std::vector<double>> hist;
     for (const std::string& m : r.mappings) {

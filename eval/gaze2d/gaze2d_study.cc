@@ -177,6 +177,7 @@ nlohmann::json Gaze2dStudyOptions::ToJson() const {
           {"test_settle_s", test_settle_s},
           {"test_tail_s", test_tail_s},
           {"pog_filter", pog_filter},
+          {"cornea_asphericity_forced_zero", true},
           {"mappings", mappings},
           {"files",
            {{"study", study_file},
@@ -346,6 +347,11 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
     sim::Participant participant = population.Sample(options.seed, pi);
     participant.behaviour.head_slip.sd_mm *= options.head_slip_scale;
     participant.behaviour.head_slip.yaw_sd_deg *= options.head_slip_scale;
+    // The population samples an aspheric cornea (Q), but the eye renderer implements only a
+    // spherical one (it throws otherwise): render every participant with Q = 0. Recorded in
+    // the report's settings (cornea_asphericity_forced_zero).
+    participant.left_eye.cornea_asphericity_q = 0;
+    participant.right_eye.cornea_asphericity_q = 0;
     for (int n_points : options.calibration_sizes) {
       const auto t0 = Clock::now();
       const uint64_t session_seed =
