@@ -2,9 +2,9 @@
 # 4.2 / 4.4, tables 4.1 and 4.2. This file holds the default (fast) run; `--full` and the
 # command-line flags override participants and frame_stride.
 
-participants: 2               # default run; --full uses full_participants
+participants: 1               # default run (under 15 min on the loaded 2-core machine)
 full_participants: 10         # the thesis kept ten of its eleven users (4.4)
-frame_stride: 4               # render every 4th camera frame (25 Hz of the 100 Hz camera)
+frame_stride: 10              # render every 10th camera frame (10 Hz of the 100 Hz camera)
 full_frame_stride: 1          # --full: every camera frame
 render_samples_per_pixel: 1   # ray-tracer anti-aliasing (edges); 1 keeps the study fast
 calibration_sizes: [5, 9, 16] # thesis 3.5
