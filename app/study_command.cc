@@ -10,9 +10,8 @@ CommandRegistrar reg("study", "Run an evaluation protocol and write its report",
                      [](CLI::App& c) -> CommandRun {
                        c.require_subcommand(1);
                        auto subs = std::make_shared<std::vector<StudySubcommand>>();
+                       subs->push_back(AddGaze2dStudyCommand(c));
                        subs->push_back(AddGaze3dStudyCommand(c));
-                       // The 2D study (issue of `study gaze2d`) registers here:
-                       // subs->push_back(AddGaze2dStudyCommand(c));
                        return [subs]() -> int {
                          for (const auto& s : *subs)
                            if (s.app->parsed()) return s.run();

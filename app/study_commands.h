@@ -14,6 +14,9 @@ struct StudySubcommand {
   CommandRun run;
 };
 
+/// `purkinje study gaze2d`: the 2D gaze accuracy study (eval/gaze2d/gaze2d_study.h).
+StudySubcommand AddGaze2dStudyCommand(CLI::App& study);
+
 /// `purkinje study gaze3d`: the 3D gaze protocol and report (eval/gaze3d/gaze3d_study.h).
 StudySubcommand AddGaze3dStudyCommand(CLI::App& study);
 
