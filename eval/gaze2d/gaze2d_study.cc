@@ -340,7 +340,7 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
   result.mappings = names;
   const ScreenGeometry& screen = protocol.screen;
   sim::CameraFrameOptions frame_options;
-  frame_options.render.samples_per_pixel = options.render_samples_per_pixel;
+  frame_options.samples_per_pixel = options.render_samples_per_pixel;
   frame_options.gain_scale = options.sensor_gain_scale;
 
   for (int pi = 0; pi < options.participants; ++pi) {

@@ -126,7 +126,7 @@ TEST(Gaze2dStudy, GuestrinSetupPutsTheScreenWhereTheViewerHasIt) {
     const sim::EyeSide side = eye == EyeSide::kLeft ? sim::EyeSide::kLeft : sim::EyeSide::kRight;
     const GuestrinSetup s = GuestrinSetupFromScene(scene, viewer, eye);
     EXPECT_EQ(s.leds_cam_mm.size(), scene.Rig(side).leds.size());
-    for (const Eigen::Vector2d core_px :
+    for (const Eigen::Vector2d& core_px :
          {Eigen::Vector2d(0, 0), Eigen::Vector2d(319.5, 239.5), Eigen::Vector2d(100, 400)}) {
       const Eigen::Vector3d head = viewer.ScreenPxToHead(side, core_px + Eigen::Vector2d(0.5, 0.5));
       const Eigen::Vector3d in_screen =
