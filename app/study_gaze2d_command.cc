@@ -3,7 +3,8 @@
 //
 //   purkinje study gaze2d --participants N --seed S --out DIR [--full] [--frame-stride K]
 //       [--mappings a,b] [--calibrations 5,9,16] [--head-slip-scale X] [--gain-scale X]
-//       [--study FILE] [--no-plots]
+//       [--no-spectacles]
+//       [--study FILE] [--no-plots] [--save-frames DIR [--save-frames-per-session N]]
 //
 // Defaults come from scenes/study/gaze2d.yaml; --full selects its full_participants and
 // full_frame_stride. Writes DIR/index.html, summary.json and the CSVs, prints the table.
@@ -34,6 +35,9 @@ struct StudyGaze2dArgs {
   double gain_scale = -1;
   std::string study;
   bool no_plots = false;
+  std::string save_frames_dir;
+  int save_frames_per_session = 20;
+  bool no_spectacles = false;
 };
 
 int RunStudyGaze2d(const StudyGaze2dArgs& a) {
@@ -50,6 +54,9 @@ int RunStudyGaze2d(const StudyGaze2dArgs& a) {
     o.sensor_gain_scale = a.gain_scale;
   }
   o.seed = a.seed;
+  if (a.no_spectacles) o.spectacles = false;
+  o.save_frames_dir = a.save_frames_dir;
+  o.save_frames_per_session = a.save_frames_per_session;
   if (o.participants < 1) throw std::invalid_argument("--participants must be at least 1");
   if (o.frame_stride < 1) throw std::invalid_argument("--frame-stride must be at least 1");
   fmt::print("2D gaze study: {} participants, seed {}, calibrations {}, every {}th frame -> {}\n",
@@ -82,6 +89,13 @@ StudySubcommand AddGaze2dStudyCommand(CLI::App& c) {
   g->add_option("--gain-scale", a->gain_scale, "Scale the sensor gain (condition)");
   g->add_option("--study", a->study, "Study file (default scenes/study/gaze2d.yaml)");
   g->add_flag("--no-plots", a->no_plots, "Do not run gnuplot");
+  g->add_flag("--no-spectacles", a->no_spectacles,
+              "Condition: the same participants without their spectacles");
+  g->add_option("--save-frames", a->save_frames_dir,
+                "Write the first frames of each eye and session (PNG, truth.jsonl, tracked.jsonl)");
+  g->add_option("--save-frames-per-session", a->save_frames_per_session,
+                "How many frames --save-frames writes per eye and session")
+      ->capture_default_str();
   return {g, [a] { return RunStudyGaze2d(*a); }};
 }
 

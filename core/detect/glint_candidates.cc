@@ -28,9 +28,20 @@ GlintCandidateResult FindGlintCandidates(const cv::Mat& gray, const Eigen::Vecto
   }
 
   // eq 3.17: thres = mu + 1.5 sigma, limited to (150, 250) so that sclera and lids never pass
-  // and saturated glints are never cut.
+  // and saturated glints are never cut. mu and sigma leave out pixels at or above
+  // statistics_max_level (saturated reflections; see GlintParams).
   cv::Scalar mean, stddev;
-  cv::meanStdDev(filtered, mean, stddev);
+  if (params.statistics_max_level < 256) {
+    cv::Mat below;
+    cv::compare(filtered, params.statistics_max_level, below, cv::CMP_LT);
+    if (cv::countNonZero(below) > 0) {
+      cv::meanStdDev(filtered, mean, stddev, below);
+    } else {
+      cv::meanStdDev(filtered, mean, stddev);
+    }
+  } else {
+    cv::meanStdDev(filtered, mean, stddev);
+  }
   out.threshold = std::clamp(mean[0] + params.threshold_sigma * stddev[0], params.threshold_min,
                              params.threshold_max);
   cv::threshold(filtered, out.binary, out.threshold, 255, cv::THRESH_BINARY);

@@ -48,6 +48,30 @@ TEST(GlintCandidates, ThresholdIsClampedOnDarkImages) {
   EXPECT_TRUE(r.candidates.empty());
 }
 
+// A saturated spectacle reflection (a disc of ~50 px diameter, as the renderer makes of an LED
+// seen in a lens surface) fills a third of the ROI: with plain eq 3.17 mu + 1.5 sigma hits the
+// upper clamp and the blurred peak of a real 5 px glint stays below it; leaving the saturated
+// pixels out of the statistics keeps the threshold near the scene's own level.
+TEST(GlintCandidates, SaturatedReflectionDoesNotBuryRealGlint) {
+  const Eigen::Vector2d pupil(320, 240);
+  cv::Mat img = testing::SyntheticEye({640, 480}, pupil, 20, {});
+  cv::circle(img, {345, 250}, 25, cv::Scalar(255), cv::FILLED);  // reflection, ~1960 px2
+  cv::circle(img, {300, 252}, 2, cv::Scalar(255), cv::FILLED);   // real glint, 13 px2
+  GlintParams plain;
+  plain.statistics_max_level = 256;
+  const GlintCandidateResult r_plain = FindGlintCandidates(img, pupil, plain);
+  EXPECT_GT(r_plain.threshold, 240);
+  EXPECT_TRUE(r_plain.candidates.empty());
+
+  GlintParams robust;
+  robust.statistics_max_level = 250;
+  const GlintCandidateResult r = FindGlintCandidates(img, pupil, robust);
+  EXPECT_LT(r.threshold, 200);
+  ASSERT_EQ(r.candidates.size(), 1u);  // the reflection is far over max_area_px2
+  EXPECT_NEAR(r.candidates[0].px.x(), 300, 0.1);
+  EXPECT_NEAR(r.candidates[0].px.y(), 252, 0.1);
+}
+
 TEST(GlintCandidates, RoiOutsideImageOrWrongTypeGivesNothing) {
   cv::Mat img(480, 640, CV_8U, cv::Scalar(100));
   GlintParams p;
@@ -73,6 +97,7 @@ TEST(GlintParams, LoadsDefaultsAndNamesBadFields) {
   EXPECT_EQ(p.roi_height_px, 80);
   EXPECT_DOUBLE_EQ(p.threshold_min, 150);
   EXPECT_DOUBLE_EQ(p.threshold_max, 250);
+  EXPECT_DOUBLE_EQ(p.statistics_max_level, 250);
   EXPECT_DOUBLE_EQ(p.max_area_px2, 60);
   EXPECT_DOUBLE_EQ(p.sort_angle_deg, 45);
   EXPECT_DOUBLE_EQ(p.sort_distance_fraction, 0.7);

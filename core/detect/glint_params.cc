@@ -18,6 +18,10 @@ GlintParams LoadGlintParams(const ConfigNode& root) {
   const std::vector<double> c = clamp.AsNumbers(2);
   p.threshold_min = clamp.Checked(c[0], 0, 255);
   p.threshold_max = clamp.Checked(c[1], p.threshold_min, 255);
+  if (g.Has("statistics_max_level")) {
+    p.statistics_max_level =
+        g["statistics_max_level"].Checked(g.Get<double>("statistics_max_level"), 1, 256);
+  }
   p.min_area_px2 = g["min_area_px2"].Checked(g.Get<double>("min_area_px2"), 0, 1e6);
   p.max_area_px2 = g["max_area_px2"].Checked(g.Get<double>("max_area_px2"), p.min_area_px2, 1e6);
   if (g.Has("max_candidates")) {

@@ -15,6 +15,11 @@ struct GlintParams {
   double threshold_sigma = 1.5;  // thres = mu + k sigma (eq 3.17)
   double threshold_min = 150;    // eq 3.17 clamp; eq 3.11's (200, 250) belongs to Starburst
   double threshold_max = 250;
+  // Not in the thesis: ROI pixels at or above this level (in the Gaussian-filtered ROI) are
+  // left out of mu and sigma of eq 3.17. A saturated spectacle reflection of an LED covers a
+  // large part of the ROI and would otherwise push the threshold to its upper clamp, where the
+  // blurred peak of a real glint of a few pixels (~245-250) no longer passes. 256 = plain eq 3.17.
+  double statistics_max_level = 256;
   double min_area_px2 = 0;  // Appendix A.3: 0 < area < 60 (text: 5..100)
   double max_area_px2 = 60;
   int max_candidates = 16;               // brightest candidates kept for the template search

@@ -183,7 +183,8 @@ Gaze2dReportFiles WriteGaze2dReport(const Gaze2dStudyResult& r, const std::strin
   // sessions.csv and per_target.csv: per participant.
   {
     std::string t =
-        "participant,calibration_points,mapping,eye,calibration_accepted,refusal_reason,"
+        "participant,calibration_points,mapping,eye,spectacles,pupil_frame_fraction,"
+        "two_glint_frame_fraction,calibration_accepted,refusal_reason,"
         "calibration_mean_residual_px,mean_px,sd_px,mean_deg,sd_deg,valid,missing,offscreen,"
         "total\n";
     std::string pt =
@@ -193,8 +194,9 @@ Gaze2dReportFiles WriteGaze2dReport(const Gaze2dStudyResult& r, const std::strin
       std::string reason = c.refusal_reason;
       for (char& ch : reason)
         if (ch == ',' || ch == '\n' || ch == '"') ch = ';';
-      t += fmt::format("{},{},{},{},{},{},{:.3f},{},{},{},{},{},{},{},{}\n", c.participant,
-                       c.calibration_points, c.mapping, EyeSideName(c.eye),
+      t += fmt::format("{},{},{},{},{},{:.4f},{:.4f},{},{},{:.3f},{},{},{},{},{},{},{},{}\n",
+                       c.participant, c.calibration_points, c.mapping, EyeSideName(c.eye),
+                       c.spectacles ? 1 : 0, c.pupil_frame_fraction, c.two_glint_frame_fraction,
                        c.calibration_accepted ? 1 : 0, reason, c.calibration_mean_residual_px,
                        Csv(c.test.mean_px), Csv(c.test.sd_px), Csv(c.test.mean_deg),
                        Csv(c.test.sd_deg), c.test.valid, c.test.missing, c.test.offscreen,
@@ -414,9 +416,12 @@ Gaze2dReportFiles WriteGaze2dReport(const Gaze2dStudyResult& r, const std::strin
   for (const SessionCell& c : r.cells)
     if (!c.calibration_accepted) {
       any_refused = true;
-      refused += fmt::format("<li>participant {}, {} points, {}, {} eye: {}</li>\n", c.participant,
-                             c.calibration_points, c.mapping, EyeSideName(c.eye),
-                             HtmlEscape(c.refusal_reason));
+      refused += fmt::format(
+          "<li>participant {}{}, {} points, {}, {} eye: {} (pupil in {:.0f} % of the frames, "
+          "&ge; 2 glints identified in {:.0f} %)</li>\n",
+          c.participant, c.spectacles ? " (spectacles)" : "", c.calibration_points, c.mapping,
+          EyeSideName(c.eye), HtmlEscape(c.refusal_reason), 100 * c.pupil_frame_fraction,
+          100 * c.two_glint_frame_fraction);
     }
   if (any_refused) h += refused + "</ul>\n";
   if (plotted) {

@@ -4,7 +4,10 @@
 // and core/gaze2d/head_compensation.h a function of the same name in the same namespace; the
 // struct only parses when it is declared before the function (reported to the coordinator).
 // clang-format off
+#include "core/tracker/eye_frame_json.h"
 #include "core/tracker/eye_tracker.h"
+#include "core/io/jsonl_writer.h"
+#include <opencv2/imgcodecs.hpp>
 // clang-format on
 
 #include <fmt/format.h>
@@ -144,6 +147,13 @@ void Gaze2dStudyOptions::ReadStudyFile(const std::string& path, const std::strin
       conditions["head_slip_scale"].Checked(conditions.Get<double>("head_slip_scale"), 0.0, 100.0);
   sensor_gain_scale = conditions["sensor_gain_scale"].Checked(
       conditions.Get<double>("sensor_gain_scale"), 0.01, 100.0);
+  if (conditions.Has("spectacles")) {
+    const ConfigNode sp = conditions["spectacles"];
+    const std::string v = sp.As<std::string>();
+    if (v != "population" && v != "none")
+      throw ConfigError(sp.Where() + ": conditions.spectacles must be 'population' or 'none'");
+    spectacles = v == "population";
+  }
   mappings.clear();
   const ConfigNode m = root["mappings"];
   for (size_t i = 0; i < m.Size(); ++i) mappings.push_back(m.At(i).As<std::string>());
@@ -174,6 +184,7 @@ nlohmann::json Gaze2dStudyOptions::ToJson() const {
           {"render_samples_per_pixel", render_samples_per_pixel},
           {"head_slip_scale", head_slip_scale},
           {"sensor_gain_scale", sensor_gain_scale},
+          {"spectacles", spectacles ? "population" : "none"},
           {"test_settle_s", test_settle_s},
           {"test_tail_s", test_tail_s},
           {"pog_filter", pog_filter},
@@ -343,10 +354,21 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
   frame_options.samples_per_pixel = options.render_samples_per_pixel;
   frame_options.gain_scale = options.sensor_gain_scale;
 
+  std::optional<JsonlWriter> saved_truth, saved_tracked;
+  if (!options.save_frames_dir.empty()) {
+    std::filesystem::create_directories(options.save_frames_dir);
+    saved_truth.emplace(options.save_frames_dir + "/truth.jsonl");
+    saved_tracked.emplace(options.save_frames_dir + "/tracked.jsonl");
+  }
+
   for (int pi = 0; pi < options.participants; ++pi) {
     sim::Participant participant = population.Sample(options.seed, pi);
     participant.behaviour.head_slip.sd_mm *= options.head_slip_scale;
     participant.behaviour.head_slip.yaw_sd_deg *= options.head_slip_scale;
+    if (!options.spectacles) {
+      participant.left_eye.spectacles.reset();
+      participant.right_eye.spectacles.reset();
+    }
     // The population samples an aspheric cornea (Q), but the eye renderer implements only a
     // spherical one (it throws otherwise): render every participant with Q = 0. Recorded in
     // the report's settings (cornea_asphericity_forced_zero).
@@ -373,15 +395,26 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
         const sim::EyeSide side = SimSide(eye);
         EyeTracker tracker(tracker_params, *detector, templates[e], led_ids[e]);
         std::vector<TrackedFrame> tracked;
+        int saved = 0;
         for (const sim::GazeFrame& gf : frames) {
           if (gf.index % options.frame_stride != 0) continue;
           const auto r0 = Clock::now();
+          const uint64_t frame_seed =
+              sim::MixSeed(sim::MixSeed(session_seed, 10 + e), static_cast<uint64_t>(gf.index));
           const sim::CameraFrame cf = sim::RenderCameraFrame(
-              scene, side, participant.eye(side), gf.eye(side), frame_options,
-              sim::MixSeed(sim::MixSeed(session_seed, 10 + e), static_cast<uint64_t>(gf.index)));
+              scene, side, participant.eye(side), gf.eye(side), frame_options, frame_seed);
           const auto r1 = Clock::now();
           const EyeFrameResult tr = tracker.Process(cf.image);
           const auto r2 = Clock::now();
+          if (saved_truth && saved < options.save_frames_per_session) {
+            ++saved;
+            const std::string name = fmt::format("p{:02d}_c{:02d}_{}_{:06d}.png", pi, n_points,
+                                                 EyeSideName(eye), gf.index);
+            cv::imwrite(options.save_frames_dir + "/" + name, cf.image);
+            saved_truth->Write(sim::TruthRecord(name, gf.index, side, scene.Rig(side).camera,
+                                                frame_seed, cf.truth));
+            saved_tracked->Write(EyeFrameResultToJson(name, EyeSideName(eye), tr));
+          }
           result.timing.render_s += Seconds(r0, r1);
           result.timing.track_s += Seconds(r1, r2);
           ++result.timing.eye_frames;
@@ -409,6 +442,13 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
           recordings.push_back(std::move(rec));
         }
 
+        int with_pupil = 0, with_two_glints = 0;
+        for (const TrackedFrame& t : tracked) {
+          with_pupil += t.features.pupil_px.has_value();
+          with_two_glints += t.features.pupil_px.has_value() && t.features.VisibleGlintCount() >= 2;
+        }
+        const double n_tracked = std::max<size_t>(1, tracked.size());
+
         for (const MappingSpec& spec : specs) {
           const auto m0 = Clock::now();
           GazeCalibration cal =
@@ -418,6 +458,9 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
           cell.calibration_points = n_points;
           cell.mapping = spec.name;
           cell.eye = eye;
+          cell.spectacles = participant.wears_spectacles();
+          cell.pupil_frame_fraction = with_pupil / n_tracked;
+          cell.two_glint_frame_fraction = with_two_glints / n_tracked;
           cell.calibration_accepted = cal.accepted;
           cell.refusal_reason = cal.refusal_reason;
           cell.calibration_mean_residual_px = cal.mean_residual_px;
@@ -472,7 +515,9 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
       }
       result.timing.total_s += Seconds(t0, Clock::now());
       if (progress) {
-        std::string line = fmt::format("participant {} calibration {:2d}:", pi, n_points);
+        std::string line =
+            fmt::format("participant {}{} calibration {:2d}:", pi,
+                        participant.wears_spectacles() ? " (spectacles)" : "", n_points);
         for (const SessionCell& c : result.cells) {
           if (c.participant != pi || c.calibration_points != n_points) continue;
           line +=

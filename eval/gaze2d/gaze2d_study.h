@@ -51,14 +51,22 @@ struct Gaze2dStudyOptions {
   int frame_stride = 4;        // render every n-th camera frame (100 Hz camera)
   int full_participants = 10;  // what --full selects (study file)
   int full_frame_stride = 1;
-  int render_samples_per_pixel = 1;   // ray-tracer anti-aliasing
-  double head_slip_scale = 1.0;       // scales each participant's head slip sd (a condition)
-  double sensor_gain_scale = 1.0;     // multiplies the rig's gain (noise condition)
+  int render_samples_per_pixel = 1;  // ray-tracer anti-aliasing
+  double head_slip_scale = 1.0;      // scales each participant's head slip sd (a condition)
+  double sensor_gain_scale = 1.0;    // multiplies the rig's gain (noise condition)
+  /// Spectacles condition: true keeps the population's spectacles (scenes/population), false
+  /// takes them off every participant, who is otherwise the same person (paired comparison).
+  bool spectacles = true;
   double test_settle_s = 0.8;         // test window start after target onset
   double test_tail_s = 0.1;           // test window end before target offset
   bool pog_filter = true;             // eq 3.28 on the test estimates
   std::vector<std::string> mappings;  // empty: all of the study file
-  std::string study_file;             // scenes/study/gaze2d.yaml
+  /// When not empty: the first `save_frames_per_session` tracked frames of each eye and session
+  /// are written here as PNG with a truth.jsonl and a tracked.jsonl (for inspecting what the
+  /// tracker saw; `purkinje eval detection --dataset` reads the same layout).
+  std::string save_frames_dir;
+  int save_frames_per_session = 20;
+  std::string study_file;  // scenes/study/gaze2d.yaml
   std::string console_file, population_file, scene_file, tracker_file, gaze2d_file, protocol_file;
   /// Paths of the source tree's default files and the study file's settings.
   static Gaze2dStudyOptions Defaults();
@@ -111,6 +119,9 @@ struct SessionCell {
   int calibration_points = 0;
   std::string mapping;
   EyeSide eye = EyeSide::kLeft;
+  bool spectacles = false;              // the participant wore spectacles in this session
+  double pupil_frame_fraction = 0;      // of this eye's session frames: a pupil found
+  double two_glint_frame_fraction = 0;  // ... a pupil and >= 2 glints identified by LED
   bool calibration_accepted = false;
   std::string refusal_reason;
   double calibration_mean_residual_px = 0;

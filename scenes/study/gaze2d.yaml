@@ -19,6 +19,7 @@ test:                         # thesis 4.2: the 9-point test, 3 s per target
 conditions:                   # simulator knobs the study can turn (see the report)
   head_slip_scale: 1.0        # x each participant's head slip sd (scenes/population)
   sensor_gain_scale: 1.0      # x the rig's sensor gain (more gain, more read-noise-free signal)
+  spectacles: population      # population (scenes/population: 80 % wear them) | none (taken off)
 
 # Thesis pipeline first; configured in scenes/tracker/gaze2d.yaml (mappings).
 mappings: [thesis_polynomial, ridge_cubic, guestrin]

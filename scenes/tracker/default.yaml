@@ -89,6 +89,8 @@ glint:                       # A.3 (section 3.4.3)
   gaussian_sigma_px: 1.0
   threshold_sigma: 1.5       # thres_glint = mu + 1.5 sigma (eq 3.17)
   threshold_clamp: [150, 250]  # eq 3.17 (eq 3.11 says 200-250 for the Starburst mask)
+  statistics_max_level: 250  # not in the thesis: mu/sigma of eq 3.17 leave out saturated
+                             # pixels (spectacle reflections), 256 = plain eq 3.17
   min_area_px2: 0            # A.3: 0 < area < 60 (the text says 5..100; Appendix A wins)
   max_area_px2: 60
   sort_angle_deg: 45         # eq 3.20, 3.23
