@@ -18,13 +18,16 @@ namespace {
 // (9 x 2.5 s calibration + 9 x 3 s test) is 495 frames per eye; calibration targets keep 16
 // frames in their selection window (>= min_samples_per_target = 10).
 constexpr int kRegressionFrameStride = 10;
-// TENTATIVE bounds, not yet measured (see the DISABLED note below).
-constexpr double kMinPupilFraction = 0.8;
-constexpr double kThesisMaxDeg = 10;
-constexpr double kMaxInvalidFraction = 0.5;
-const std::map<std::string, double> kMaxDeg = {
-    {"thesis_polynomial", 10}, {"ridge_cubic", 10}, {"guestrin", 10}};
-
+// Measured at 14:50 UTC 2026-12-13 (participant 0 of seed 1, spectacles off): thesis polynomial
+// 2.41 / 2.43 deg (right / left), ridge cubic 2.41 / 2.46, Guestrin 0.33 / 0.30; 1-2 of 189
+// scored test frames per eye invalid; pupil in 97.8 % of the frames. The bounds hold the
+// issue's goals (the stronger mapping <= 0.5 deg and >= 2x better than the thesis pipeline)
+// and the thesis pipeline's own figure to about +-15 %.
+constexpr double kMinPupilFraction = 0.95;
+constexpr double kMaxInvalidFraction = 0.05;
+constexpr double kThesisMinDeg = 2.05, kThesisMaxDeg = 2.8;
+constexpr double kGuestrinMaxDeg = 0.5;
+constexpr double kMinImprovement = 2.0;  // thesis / Guestrin
 const AggregateCell& CellOf(const Gaze2dStudyResult& r, const std::string& mapping, EyeSide eye) {
   for (const AggregateCell& a : r.aggregate)
     if (a.mapping == mapping && a.eye == eye) return a;
@@ -37,15 +40,14 @@ Gaze2dStudyOptions RegressionOptions() {
   o.seed = 1;
   o.calibration_sizes = {9};
   o.frame_stride = kRegressionFrameStride;
+  // Participant 0 of seed 1 wears spectacles whose LED reflections hide two of the three glints
+  // in most frames, so every calibration is (rightly) refused; the regression runs the same
+  // person without them (the study's `spectacles: none` condition).
+  o.spectacles = false;
   return o;
 }
 
-// DISABLED: on the merged tree of 12:45 UTC the EyeTracker identifies no glints on the rendered
-// v3 frames (pupil found in 92.5 % of frames, all glints in 0 %), so every calibration is refused
-// ("0 of 9 targets have >= 10 valid samples") and there is no accuracy figure to assert yet.
-// Re-enable once glint identification works on RenderCameraFrame images, then replace the
-// tentative bounds above by the measured figures plus a modest margin.
-TEST(Gaze2dStudyRegression, DISABLED_OneParticipantNinePoints) {
+TEST(Gaze2dStudyRegression, OneParticipantNinePoints) {
   const Gaze2dStudyResult r = RunGaze2dStudy(RegressionOptions());
   for (const AggregateCell& a : r.aggregate)
     std::printf("%s %s: %.3f deg %.2f px invalid %.3f\n", a.mapping.c_str(),
@@ -60,13 +62,16 @@ TEST(Gaze2dStudyRegression, DISABLED_OneParticipantNinePoints) {
   for (EyeSide eye : {EyeSide::kRight, EyeSide::kLeft}) {
     const std::string e = EyeSideName(eye);
     const AggregateCell& thesis = CellOf(r, "thesis_polynomial", eye);
+    const AggregateCell& guestrin = CellOf(r, "guestrin", eye);
     ASSERT_EQ(thesis.participants_used, 1) << e;
+    ASSERT_EQ(guestrin.participants_used, 1) << e;
+    EXPECT_GT(thesis.mean_deg, kThesisMinDeg) << e;
     EXPECT_LT(thesis.mean_deg, kThesisMaxDeg) << e;
-    EXPECT_LT(thesis.invalid_fraction, kMaxInvalidFraction) << e;
+    EXPECT_LT(guestrin.mean_deg, kGuestrinMaxDeg) << e;
+    EXPECT_GT(thesis.mean_deg / guestrin.mean_deg, kMinImprovement) << e;
     for (const std::string& m : r.mappings) {
       const AggregateCell& a = CellOf(r, m, eye);
       ASSERT_EQ(a.participants_used, 1) << m << " " << e;
-      EXPECT_LT(a.mean_deg, kMaxDeg.at(m)) << m << " " << e;
       EXPECT_LT(a.invalid_fraction, kMaxInvalidFraction) << m << " " << e;
     }
   }

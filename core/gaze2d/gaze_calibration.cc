@@ -110,6 +110,16 @@ GazeCalibration RunGazeCalibration(const std::vector<TargetRecording>& recording
   }
   cal.mean_residual_px = sum / points.size();
   cal.max_residual_px = cal.targets[worst].residual_px;
+  // A used target none of whose kept frames the mapping can map (e.g. the thesis polynomial's
+  // reference glint g0 is missing in all of them) has no residual at all: say so.
+  if (std::isinf(cal.max_residual_px)) {
+    const TargetCalibrationReport& t = cal.targets[worst];
+    cal.refusal_reason = fmt::format(
+        "target #{}: none of its {} kept frames can be mapped (features the mapping needs, such "
+        "as its reference glint, are missing)",
+        t.index, t.selection.kept.size());
+    return cal;
+  }
   if (!(cal.mean_residual_px <= options.max_mean_residual_px)) {
     cal.refusal_reason = fmt::format("large residuals: mean {:.1f} px > {:.1f} px",
                                      cal.mean_residual_px, options.max_mean_residual_px);

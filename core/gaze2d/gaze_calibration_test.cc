@@ -137,6 +137,19 @@ TEST_F(GazeCalibrationTest, RefusesLargeResiduals) {
   EXPECT_GT(cal.max_residual_px, options_.max_target_residual_px);
 }
 
+// The selection feature uses the glint centroid, so a target whose frames all lack the thesis
+// mapping's reference glint g0 is "used" but cannot be mapped: the refusal names that target
+// instead of reporting an infinite residual.
+TEST_F(GazeCalibrationTest, RefusesTargetWhoseFramesLackTheReferenceGlint) {
+  SyntheticSubject subject;
+  auto rec = subject.Record(protocol_.CalibrationSequence(9));
+  for (auto& f : rec[3].frames) f.glints_px[0].reset();
+  const auto cal = RunGazeCalibration(rec, Thesis(), options_);
+  EXPECT_FALSE(cal.accepted);
+  EXPECT_NE(cal.refusal_reason.find("target #3: none of its"), std::string::npos)
+      << cal.refusal_reason;
+}
+
 TEST_F(GazeCalibrationTest, RefusesIllConditionedFit) {
   SyntheticSubject subject;
   auto rec = subject.Record(protocol_.CalibrationSequence(9));
