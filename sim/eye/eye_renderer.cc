@@ -55,10 +55,10 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     const int gj = v / kStep;
     const int v0 = gj * kStep, v1 = std::min((gj + 1) * kStep, H - 1);
     const double fv = v1 > v0 ? double(v - v0) / (v1 - v0) : 0;
+    const double* row_x = &table->center_x[static_cast<size_t>(v) * W];
+    const double* row_y = &table->center_y[static_cast<size_t>(v) * W];
     for (int u = 0; u < W; ++u) {
-      double dx, dy;
-      table->Direction(u, v, 0.5, 0.5, &dx, &dy);
-      const Eigen::Vector3d d(dx, dy, 1.0);
+      const Eigen::Vector3d d(row_x[u], row_y[u], 1.0);  // = Direction(u, v, 0.5, 0.5)
       if (RayMissesEyeRegion(scene, d)) {
         const int gi = u / kStep;
         const int u0 = gi * kStep, u1 = std::min((gi + 1) * kStep, W - 1);

@@ -357,13 +357,6 @@ LensPassage PassLens(const EyeScene& s, const Eigen::Vector3d& o, const Eigen::V
   return r;
 }
 
-bool RayMissesEyeRegion(const EyeScene& s, const Eigen::Vector3d& d) {
-  if (s.lens || s.shell_cos2 < 0) return false;
-  const Eigen::Vector3d& c = s.pose.rotation_center_mm;
-  const double dc = d.dot(c);
-  return !(dc > 0 && dc * dc > s.shell_cos2 * d.squaredNorm() * c.squaredNorm());
-}
-
 FaceSample FaceShading(const EyeScene& s, const Eigen::Vector3d& d) {
   FaceSample f;
   const auto t = IntersectFace(s, Eigen::Vector3d::Zero(), d);
@@ -375,13 +368,6 @@ FaceSample FaceShading(const EyeScene& s, const Eigen::Vector3d& d) {
   f.x_mm = r.dot(s.hx);
   f.y_mm = r.dot(s.hy);
   return f;
-}
-
-double FaceRadiance(const EyeScene& s, const FaceSample& f) {
-  if (!f.hit) return 0;
-  const float tx = s.tex->skin.Sample(f.x_mm * 6.4, f.y_mm * 6.4);
-  const float fine = s.tex->detail.Sample(f.x_mm * 12.8, f.y_mm * 12.8);
-  return s.skin_albedo * (1 + s.skin_contrast * (0.15 * tx + 0.04 * fine)) * f.light;
 }
 
 LensPassage PassLensOutward(const EyeScene& s, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {

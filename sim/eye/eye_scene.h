@@ -146,7 +146,13 @@ RayHit TraceRay(const EyeScene& scene, const Eigen::Vector3d& d, const RenderOpt
 
 /// Cheap skin shading: true when the camera ray `d` (no spectacles) cannot reach the lash
 /// shell, which contains lids, lashes and globe, so it can only see the face skin.
-bool RayMissesEyeRegion(const EyeScene& scene, const Eigen::Vector3d& d);
+/// (Inline: the renderer calls it for every pixel.)
+inline bool RayMissesEyeRegion(const EyeScene& scene, const Eigen::Vector3d& d) {
+  if (scene.lens || scene.shell_cos2 < 0) return false;
+  const Eigen::Vector3d& c = scene.pose.rotation_center_mm;
+  const double dc = d.dot(c);
+  return !(dc > 0 && dc * dc > scene.shell_cos2 * d.squaredNorm() * c.squaredNorm());
+}
 /// Face skin seen along camera ray `d`: lighting (diffuse + ambient) and texture coordinates
 /// (head-frame x, y in mm). Both vary slowly, so the renderer may interpolate them between
 /// sparse samples and evaluate only the texture per pixel (FaceRadiance).
@@ -155,7 +161,13 @@ struct FaceSample {
   double light = 0, x_mm = 0, y_mm = 0;
 };
 FaceSample FaceShading(const EyeScene& scene, const Eigen::Vector3d& d);
-double FaceRadiance(const EyeScene& scene, const FaceSample& f);
+/// (Inline: the renderer calls it for most pixels.)
+inline double FaceRadiance(const EyeScene& scene, const FaceSample& f) {
+  if (!f.hit) return 0;
+  const float tx = scene.tex->skin.Sample(f.x_mm * 6.4, f.y_mm * 6.4);
+  const float fine = scene.tex->detail.Sample(f.x_mm * 12.8, f.y_mm * 12.8);
+  return scene.skin_albedo * (1 + scene.skin_contrast * (0.15 * tx + 0.04 * fine)) * f.light;
+}
 
 /// Diffuse irradiance term (normalised) at p with unit normal n, without ambient.
 double DiffuseLight(const EyeScene& scene, const Eigen::Vector3d& p, const Eigen::Vector3d& n);

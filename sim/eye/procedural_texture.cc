@@ -91,32 +91,6 @@ IrisTexture MakeIris(uint64_t seed) {
 
 }  // namespace
 
-float TileTexture::Sample(double x, double y) const {
-  const double fx = std::floor(x), fy = std::floor(y);
-  const int mask = size - 1;
-  const int ix = static_cast<int>(fx) & mask, iy = static_cast<int>(fy) & mask;
-  const int jx = (ix + 1) & mask, jy = (iy + 1) & mask;
-  const float tx = static_cast<float>(x - fx), ty = static_cast<float>(y - fy);
-  const float a = v[iy * size + ix], b = v[iy * size + jx], c = v[jy * size + ix],
-              d = v[jy * size + jx];
-  return (1 - ty) * ((1 - tx) * a + tx * b) + ty * ((1 - tx) * c + tx * d);
-}
-
-float IrisTexture::Sample(double rho, double theta) const {
-  double r = rho * n_rho - 0.5;
-  if (r < 0) r = 0;
-  if (r > n_rho - 1) r = n_rho - 1;
-  double a = theta / (2 * M_PI) * n_theta;
-  a -= std::floor(a / n_theta) * n_theta;
-  const int r0 = static_cast<int>(r), r1 = std::min(r0 + 1, n_rho - 1);
-  const int a0 = static_cast<int>(a) % n_theta, a1 = (a0 + 1) % n_theta;
-  const float tr = static_cast<float>(r - r0), ta = static_cast<float>(a - std::floor(a));
-  const float* row0 = &v[r0 * n_theta];
-  const float* row1 = &v[r1 * n_theta];
-  return (1 - tr) * ((1 - ta) * row0[a0] + ta * row0[a1]) +
-         tr * ((1 - ta) * row1[a0] + ta * row1[a1]);
-}
-
 std::shared_ptr<const EyeTextures> GetEyeTextures(uint64_t seed) {
   thread_local std::vector<std::pair<uint64_t, std::shared_ptr<const EyeTextures>>> cache;
   for (const auto& [s, t] : cache)

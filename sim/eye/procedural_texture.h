@@ -3,18 +3,37 @@
 // limbal ring). Same seed, same texture; cached per thread by seed.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 namespace purkinje::sim {
 
+/// floor(x) as an int for |x| < 2^31, without a libm call (the renderer samples textures for
+/// every pixel; the result equals static_cast<int>(std::floor(x)) exactly).
+inline int FloorToInt(double x) {
+  const int i = static_cast<int>(x);
+  return i - (x < i ? 1 : 0);
+}
+
 /// Tileable scalar texture with values around 0 (roughly in [-1, 1]), sampled bilinearly with
 /// wrap-around. Coordinates are in texels.
 struct TileTexture {
   int size = 0;  // power of two
   std::vector<float> v;
-  float Sample(double x, double y) const;
+  float Sample(double x, double y) const {
+    const int fx = FloorToInt(x), fy = FloorToInt(y);
+    const int mask = size - 1;
+    const int ix = fx & mask, iy = fy & mask;
+    const int jx = (ix + 1) & mask, jy = (iy + 1) & mask;
+    const float tx = static_cast<float>(x - fx), ty = static_cast<float>(y - fy);
+    const float* r0 = &v[iy * size];
+    const float* r1 = &v[jy * size];
+    const float a = r0[ix], b = r0[jx], c = r1[ix], d = r1[jx];
+    return (1 - ty) * ((1 - tx) * a + tx * b) + ty * ((1 - tx) * c + tx * d);
+  }
 };
 
 /// Iris albedo multiplier (mean about 1) over rho in [0, 1] (pupil margin to iris root) and
@@ -22,7 +41,21 @@ struct TileTexture {
 struct IrisTexture {
   int n_rho = 0, n_theta = 0;
   std::vector<float> v;  // n_rho * n_theta, rho-major
-  float Sample(double rho, double theta_rad) const;
+  float Sample(double rho, double theta_rad) const {
+    double r = rho * n_rho - 0.5;
+    if (r < 0) r = 0;
+    if (r > n_rho - 1) r = n_rho - 1;
+    double a = theta_rad / (2 * M_PI) * n_theta;
+    a -= FloorToInt(a / n_theta) * static_cast<double>(n_theta);
+    const int r0 = static_cast<int>(r), r1 = std::min(r0 + 1, n_rho - 1);
+    const int fa = FloorToInt(a);
+    const int a0 = static_cast<int>(a) % n_theta, a1 = (a0 + 1) % n_theta;
+    const float tr = static_cast<float>(r - r0), ta = static_cast<float>(a - fa);
+    const float* row0 = &v[r0 * n_theta];
+    const float* row1 = &v[r1 * n_theta];
+    return (1 - tr) * ((1 - ta) * row0[a0] + ta * row0[a1]) +
+           tr * ((1 - ta) * row1[a0] + ta * row1[a1]);
+  }
 };
 
 struct EyeTextures {

@@ -27,6 +27,14 @@ std::shared_ptr<const RayTable> BuildRayTable(const CameraIntrinsics& cam) {
       t->y[j * t->stride + i] = static_cast<float>(xu.y());
     }
   }
+  t->center_x.resize(static_cast<size_t>(cam.width_px) * cam.height_px);
+  t->center_y.resize(t->center_x.size());
+  for (int v = 0; v < cam.height_px; ++v) {
+    for (int u = 0; u < cam.width_px; ++u) {
+      const size_t k = static_cast<size_t>(v) * cam.width_px + u;
+      t->Direction(u, v, 0.5, 0.5, &t->center_x[k], &t->center_y[k]);
+    }
+  }
   return t;
 }
 

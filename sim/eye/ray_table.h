@@ -22,6 +22,9 @@ struct RayTable {
   int stride = 0;        // width + 1
   std::vector<float> x;  // (width+1) * (height+1)
   std::vector<float> y;
+  /// Pixel-centre directions, width * height: exactly Direction(u, v, 0.5, 0.5), precomputed
+  /// because the renderer's primary pass needs one per pixel.
+  std::vector<double> center_x, center_y;
 
   /// Ray direction (x/z, y/z, 1) at fractional position (fu, fv) in [0,1]^2 inside pixel (u, v).
   void Direction(int u, int v, double fu, double fv, double* dx, double* dy) const {
@@ -30,6 +33,11 @@ struct RayTable {
     const double y00 = y[i], y10 = y[i + 1], y01 = y[i + stride], y11 = y[i + stride + 1];
     *dx = (1 - fv) * ((1 - fu) * x00 + fu * x10) + fv * ((1 - fu) * x01 + fu * x11);
     *dy = (1 - fv) * ((1 - fu) * y00 + fu * y10) + fv * ((1 - fu) * y01 + fu * y11);
+  }
+  /// Corner direction (x/z, y/z) of corner (i, j), i in [0, width], j in [0, height].
+  void CornerDirection(int i, int j, double* dx, double* dy) const {
+    *dx = x[j * stride + i];
+    *dy = y[j * stride + i];
   }
 };
 

@@ -59,3 +59,31 @@ TEST(RayTable, CachesPerIntrinsicsAndRejectsBadCameras) {
 
 }  // namespace
 }  // namespace purkinje::sim
+
+namespace purkinje::sim {
+namespace {
+
+// The precomputed pixel-centre directions are bit-identical to interpolating the corners, so
+// the renderer's primary pass renders exactly what it rendered before the table had them.
+TEST(RayTable, CenterDirectionsEqualInterpolatedCornersExactly) {
+  const auto t = GetRayTable(DistortedV3Camera());
+  ASSERT_EQ(t->center_x.size(), static_cast<size_t>(640 * 480));
+  ASSERT_EQ(t->center_y.size(), t->center_x.size());
+  int mismatches = 0;
+  for (int v = 0; v < 480; ++v) {
+    for (int u = 0; u < 640; ++u) {
+      double dx, dy;
+      t->Direction(u, v, 0.5, 0.5, &dx, &dy);
+      const size_t k = static_cast<size_t>(v) * 640 + u;
+      if (dx != t->center_x[k] || dy != t->center_y[k]) ++mismatches;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  double cx, cy;
+  t->CornerDirection(640, 480, &cx, &cy);
+  EXPECT_EQ(cx, static_cast<double>(t->x.back()));
+  EXPECT_EQ(cy, static_cast<double>(t->y.back()));
+}
+
+}  // namespace
+}  // namespace purkinje::sim
