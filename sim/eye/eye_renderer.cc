@@ -57,15 +57,25 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     const double fv = v1 > v0 ? double(v - v0) / (v1 - v0) : 0;
     const double* row_x = &table->center_x[static_cast<size_t>(v) * W];
     const double* row_y = &table->center_y[static_cast<size_t>(v) * W];
+    // The four grid nodes of the current cell, looked up once per cell (lazily).
+    int cell_gi = -1;
+    const FaceSample *na = nullptr, *nb = nullptr, *nc = nullptr, *ne = nullptr;
     for (int u = 0; u < W; ++u) {
       const Eigen::Vector3d d(row_x[u], row_y[u], 1.0);  // = Direction(u, v, 0.5, 0.5)
       if (RayMissesEyeRegion(scene, d)) {
         const int gi = u / kStep;
         const int u0 = gi * kStep, u1 = std::min((gi + 1) * kStep, W - 1);
-        const FaceSample& a = node(gi, gj);
-        const FaceSample& b = node(gi + 1, gj);
-        const FaceSample& c = node(gi, gj + 1);
-        const FaceSample& e = node(gi + 1, gj + 1);
+        if (gi != cell_gi) {
+          na = &node(gi, gj);
+          nb = &node(gi + 1, gj);
+          nc = &node(gi, gj + 1);
+          ne = &node(gi + 1, gj + 1);
+          cell_gi = gi;
+        }
+        const FaceSample& a = *na;
+        const FaceSample& b = *nb;
+        const FaceSample& c = *nc;
+        const FaceSample& e = *ne;
         if (a.hit && b.hit && c.hit && e.hit) {
           const double fu = u1 > u0 ? double(u - u0) / (u1 - u0) : 0;
           FaceSample f;

@@ -93,15 +93,15 @@ void LidCoordinates(const EyeScene& s, const Eigen::Vector3d& p, double* X, doub
 // The skin around the eye: a paraboloid bowl z = z0 + k (x^2 + y^2) in head coordinates about
 // the rotation centre (the orbit: brow and cheek rise towards the camera), so that the lid
 // sphere sits in it without a silhouette. First crossing from the front, or nullopt.
-std::optional<double> IntersectFace(const EyeScene& s, const Eigen::Vector3d& o,
+// Here the ray origin is given by its head-axis coordinates (ox, oy) about the rotation centre
+// and the quadratic's constant term C (FaceOriginTerms), which are per-frame constants for
+// rays from the camera centre.
+std::optional<double> IntersectFace(const EyeScene& s, double ox, double oy, double C,
                                     const Eigen::Vector3d& d) {
-  const Eigen::Vector3d r = o - s.pose.rotation_center_mm;
-  const double ox = r.dot(s.hx), oy = r.dot(s.hy), oz = r.dot(s.hz);
   const double dx = d.dot(s.hx), dy = d.dot(s.hy), dz = d.dot(s.hz);
   const double k = s.face_curvature;
   const double A = k * (dx * dx + dy * dy);
   const double B = 2 * k * (ox * dx + oy * dy) - dz;
-  const double C = k * (ox * ox + oy * oy) + s.face_depth_mm - oz;
   if (std::abs(A) < 1e-15) {
     if (std::abs(B) < 1e-15) return std::nullopt;
     const double t = -C / B;
@@ -117,6 +117,27 @@ std::optional<double> IntersectFace(const EyeScene& s, const Eigen::Vector3d& o,
   if (t0 > 1e-9) return t0;
   if (t1 > 1e-9) return t1;
   return std::nullopt;
+}
+
+void FaceOriginTerms(const EyeScene& s, const Eigen::Vector3d& o, double* ox, double* oy,
+                     double* oz, double* C) {
+  const Eigen::Vector3d r = o - s.pose.rotation_center_mm;
+  *ox = r.dot(s.hx);
+  *oy = r.dot(s.hy);
+  *oz = r.dot(s.hz);
+  *C = s.face_curvature * (*ox * *ox + *oy * *oy) + s.face_depth_mm - *oz;
+}
+
+std::optional<double> IntersectFace(const EyeScene& s, const Eigen::Vector3d& o,
+                                    const Eigen::Vector3d& d) {
+  double ox, oy, oz, C;
+  FaceOriginTerms(s, o, &ox, &oy, &oz, &C);
+  return IntersectFace(s, ox, oy, C, d);
+}
+
+// From the camera centre, with the per-frame terms (bit-identical to the general form).
+std::optional<double> IntersectFaceFromCamera(const EyeScene& s, const Eigen::Vector3d& d) {
+  return IntersectFace(s, s.face_cam_x, s.face_cam_y, s.face_cam_c, d);
 }
 
 Eigen::Vector3d FaceNormal(const EyeScene& s, const Eigen::Vector3d& p) {
@@ -228,6 +249,8 @@ EyeScene PrepareEyeScene(const EyeRig& rig, const EyeAnatomy& a, EyeSide side,
   s.lid_bottom = bottom + state.blink * (close - bottom);
   s.face_depth_mm = a.face_depth_mm;
   s.face_curvature = a.face_curvature_per_mm;
+  FaceOriginTerms(s, Eigen::Vector3d::Zero(), &s.face_cam_x, &s.face_cam_y, &s.face_cam_z,
+                  &s.face_cam_c);
 
   s.n_cornea = a.cornea_refractive_index;
   s.iris_radius_mm = a.iris_radius_mm;
@@ -359,7 +382,7 @@ LensPassage PassLens(const EyeScene& s, const Eigen::Vector3d& o, const Eigen::V
 
 FaceSample FaceShading(const EyeScene& s, const Eigen::Vector3d& d) {
   FaceSample f;
-  const auto t = IntersectFace(s, Eigen::Vector3d::Zero(), d);
+  const auto t = IntersectFaceFromCamera(s, d);
   if (!t) return f;
   const Eigen::Vector3d p = *t * d;
   const Eigen::Vector3d r = p - s.pose.rotation_center_mm;
@@ -415,7 +438,7 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
     if (pass.through_lens) lens_transmit = (1 - s.lens->reflectance) * (1 - s.lens->reflectance);
   }
   const Eigen::Vector3d& c = s.pose.rotation_center_mm;
-  const auto t_face = IntersectFace(s, o, d);
+  const auto t_face = o.isZero(0) ? IntersectFaceFromCamera(s, d) : IntersectFace(s, o, d);
   // Bounding test: a ray from outside that misses the lash shell (which contains the lids,
   // lashes and globe) can only see the face plane.
   // (Exact line-sphere test, valid from any ray origin, e.g. behind a spectacle lens.)

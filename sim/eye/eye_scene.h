@@ -101,6 +101,9 @@ struct EyeScene {
   double lid_top = 0.3, lid_bottom = -0.4;  // signed Y of the margins at X = 0 above the line
   double face_depth_mm = 5;
   double face_curvature = 0.012;  // per mm
+  // The camera centre in head axes about the rotation centre ((0 - c).h{x,y,z}, mm) and the
+  // constant term of the face-bowl quadratic for rays from it: precomputed per frame.
+  double face_cam_x = 0, face_cam_y = 0, face_cam_z = 0, face_cam_c = 0;
 
   // Lashes on the shell of radius lash_radius_mm.
   double lash_radius_mm = 15.3;
