@@ -80,7 +80,8 @@ StereoPog RayGazeEstimator::Correct(const StereoPog& pog) const {
 
 std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
     const StereoRig& rig, const std::vector<StereoPog>& pogs,
-    const std::vector<Eigen::Vector3d>& tools, const Gaze3dConfig& config, std::string* error) {
+    const std::vector<Eigen::Vector3d>& tools, const Gaze3dConfig& config, std::string* error,
+    double depth_perception_bias_mm) {
   auto fail = [&](const std::string& why) -> std::optional<RayGazeEstimator> {
     if (error) *error = why;
     return std::nullopt;
@@ -89,10 +90,15 @@ std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
   if (n != tools.size()) return fail("POG and tool sample counts differ");
   const PogCorrection kind = config.ray.correction;
   if (n < 5) return fail("need >= 5 calibration samples to estimate the residual covariance");
+  const Eigen::Vector3d mid = 0.5 * rig.RightCentreMm();
   std::vector<Eigen::Vector2d> tl, tr;
   for (size_t i = 0; i < n; ++i) {
-    const auto l = rig.ProjectLeft(tools[i]);
-    const auto r = rig.ProjectRight(tools[i]);
+    // The point the participant converges on: the tip shifted along the line of sight by the
+    // measured depth-perception error (0 = the tip itself).
+    const Eigen::Vector3d seen =
+        tools[i] + depth_perception_bias_mm * (tools[i] - mid).normalized();
+    const auto l = rig.ProjectLeft(seen);
+    const auto r = rig.ProjectRight(seen);
     if (!l || !r) return fail("tool sample " + std::to_string(i) + " is behind the endoscope");
     tl.push_back(*l);
     tr.push_back(*r);
@@ -101,6 +107,8 @@ std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
   RayGazeEstimator est;
   est.rig_ = rig;
   est.config_ = config;
+  est.bias_mm_ = depth_perception_bias_mm;
+  est.midpoint_mm_ = mid;
   // 1a. Closed-form per-eye correction (least squares).
   auto closed_form =
       [&](const std::vector<Eigen::Vector2d>& pog_e,
@@ -213,10 +221,14 @@ std::optional<RayGazeEstimator> RayGazeEstimator::Calibrate(
   est.whitening_ = llt.matrixL().solve(Eigen::Matrix4d::Identity());
 
   // 1d. Depth prior from the calibration targets.
+  // (Of the perceived points, which the MAP estimate is in.)
+  std::vector<double> z_seen;
+  for (const auto& t : tools)
+    z_seen.push_back((t + depth_perception_bias_mm * (t - mid).normalized()).z());
   double zm = 0, zs = 0;
-  for (const auto& t : tools) zm += t.z();
+  for (double z : z_seen) zm += z;
   zm /= n;
-  for (const auto& t : tools) zs += (t.z() - zm) * (t.z() - zm);
+  for (double z : z_seen) zs += (z - zm) * (z - zm);
   zs = std::sqrt(zs / std::max<size_t>(1, n - 1));
   est.prior_mean_mm_ = zm;
   est.prior_sd_mm_ =
@@ -253,6 +265,9 @@ std::optional<Gaze3dEstimate> RayGazeEstimator::Estimate(const StereoPog& pog) c
   ceres::Solver::Summary summary;
   ceres::Solve(opts, &problem, &summary);
   Eigen::Vector3d P = summary.IsSolutionUsable() ? Eigen::Vector3d(p[0], p[1], p[2]) : p0;
+  // The MAP point is where the participant converged; the tool is b mm closer along the line
+  // of sight (step 3 of the header; no-op for b = 0).
+  if (bias_mm_ != 0.0) P -= bias_mm_ * (P - midpoint_mm_).normalized();
   Gaze3dEstimate e;
   e.depth_unclamped_mm = P.z();
   const double z = ClampDepthMm(P.z(), config_, &e.depth_clamped);

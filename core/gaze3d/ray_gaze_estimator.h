@@ -14,6 +14,13 @@
 //     whitened reprojection residuals of P in both images (Huber) plus the depth prior, with
 //     the lens model of the rig (Ceres, 3 unknowns, started from the DLT triangulation). The
 //     thesis' Z clamp is then applied.
+//  3. Optionally (beyond the thesis, `depth_perception_bias_mm` != 0): the participant's
+//     depth-perception error measured by the depth test of 4.6, modelled as a shift of the
+//     perceived point along the line of sight from the cameras' midpoint (the participant
+//     converges `b` mm beyond the tool). Calibration then matches the corrected POGs to the
+//     projections of the *perceived* tip P + b v, so the per-eye correction models only the
+//     eye tracker's errors, and estimation maps the MAP point back, P = P' - b v. Without it the
+//     affine correction absorbs the bias only at the calibration's mean depth.
 // Units: px on the screens (= image px), mm in the endoscope frame.
 #pragma once
 
@@ -36,7 +43,7 @@ class RayGazeEstimator {
   static std::optional<RayGazeEstimator> Calibrate(
       const StereoRig& rig, const std::vector<StereoPog>& pogs,
       const std::vector<Eigen::Vector3d>& p_tool_endoscope_mm, const Gaze3dConfig& config,
-      std::string* error = nullptr);
+      std::string* error = nullptr, double depth_perception_bias_mm = 0.0);
 
   /// MAP estimate; nullopt if the optimisation fails and no plane intersection exists.
   std::optional<Gaze3dEstimate> Estimate(const StereoPog& pog) const;
@@ -47,6 +54,7 @@ class RayGazeEstimator {
   const Eigen::Matrix4d& residual_covariance_px2() const { return covariance_; }
   double depth_prior_mean_mm() const { return prior_mean_mm_; }
   double depth_prior_sd_mm() const { return prior_sd_mm_; }
+  double depth_perception_bias_mm() const { return bias_mm_; }
   /// Correction matrices: corrected = M * [u, v, 1]^T.
   const Eigen::Matrix<double, 2, 3>& left_correction() const { return corr_left_; }
   const Eigen::Matrix<double, 2, 3>& right_correction() const { return corr_right_; }
@@ -59,6 +67,8 @@ class RayGazeEstimator {
   Eigen::Matrix4d covariance_ = Eigen::Matrix4d::Identity();
   Eigen::Matrix4d whitening_ = Eigen::Matrix4d::Identity();  // L^-1, covariance = L L^T
   double prior_mean_mm_ = 0, prior_sd_mm_ = 1;
+  double bias_mm_ = 0;
+  Eigen::Vector3d midpoint_mm_ = Eigen::Vector3d::Zero();  // between the projection centres
 };
 
 }  // namespace purkinje

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <stdexcept>
 
@@ -69,51 +70,26 @@ std::vector<StereoPgVectors> Smooth(const std::vector<StereoPgVectors>& pg, int 
   return out;
 }
 
-// Hand-eye calibration of one PSM (3.6.3): the tool's last distal joint (the thesis' tool point)
-// at `positions` random joint states that put it 60-120 mm in front of the endoscope and inside
-// both images, located in both images with Gaussian noise.
-HandEyeFigure RunHandEye(const StereoRig& rig, const sim::PsmKinematics& psm,
-                         const Eigen::Isometry3d& T_true, const Gaze3dStudyConfig& cfg,
+HandEyeFigure RunHandEye(RenderedEndoscope& view, const StereoRig& rig_cal,
+                         const sim::PsmKinematics& psm, const Eigen::Isometry3d& T_true,
+                         const Gaze3dStudyConfig& cfg, const ToolTipDetectorParams& detector,
                          unsigned seed, Eigen::Isometry3d* T_est) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> yaw(-0.5, 0.5), pitch(-0.5, 0.5), ins(80, 200),
-      wrist(-0.6, 0.6);
-  std::normal_distribution<double> n(0.0, cfg.hand_eye_tip_noise_px);
-  std::vector<HandEyeObservation> obs;
-  for (int tries = 0; static_cast<int>(obs.size()) < cfg.hand_eye_positions && tries < 100000;
-       ++tries) {
-    sim::PsmJoints q;
-    q.yaw_rad = yaw(rng);
-    q.pitch_rad = pitch(rng);
-    q.insertion_mm = ins(rng);
-    q.roll_rad = wrist(rng);
-    q.wrist_pitch_rad = wrist(rng);
-    q.wrist_yaw_rad = wrist(rng);
-    if (!psm.WithinLimits(q)) continue;
-    const Eigen::Vector3d p_psm = psm.RcmFromWrist(q).translation();
-    const Eigen::Vector3d p_endo = T_true * p_psm;
-    if (p_endo.z() < cfg.hand_eye_min_depth_mm || p_endo.z() > cfg.hand_eye_max_depth_mm) continue;
-    const auto ul = rig.ProjectLeft(p_endo), ur = rig.ProjectRight(p_endo);
-    if (!ul || !ur || !rig.left.Contains(*ul) || !rig.right.Contains(*ur)) continue;
-    HandEyeObservation o;
-    o.p_psm_mm = p_psm;
-    o.uv_left_px = *ul + Eigen::Vector2d(n(rng), n(rng));
-    o.uv_right_px = *ur + Eigen::Vector2d(n(rng), n(rng));
-    obs.push_back(o);
-  }
-  if (static_cast<int>(obs.size()) < cfg.hand_eye_positions)
-    throw std::runtime_error("hand-eye: could not place the tool at enough positions in view");
-  const auto res = CalibrateHandEye(rig, obs);
-  if (!res) throw std::runtime_error("hand-eye calibration failed");
+  RenderedHandEyeOptions ho;
+  ho.positions = cfg.hand_eye_positions;
+  ho.max_renders = cfg.hand_eye_max_renders;
+  ho.min_depth_mm = cfg.hand_eye_min_depth_mm;
+  ho.max_depth_mm = cfg.hand_eye_max_depth_mm;
+  std::string why;
+  const auto res = RunRenderedHandEye(view, rig_cal, psm, T_true, ho, detector, seed, &why);
+  if (!res) throw std::runtime_error("hand-eye: " + why);
   HandEyeFigure f;
-  f.positions = static_cast<int>(obs.size());
-  f.tip_noise_px = cfg.hand_eye_tip_noise_px;
-  for (const auto& o : obs)
-    f.transform_error_mm +=
-        (res->T_endoscope_from_psm * o.p_psm_mm - T_true * o.p_psm_mm).norm() / obs.size();
-  f.residual_mm = res->mean_error_mm;
-  f.rms_reprojection_px = res->rms_reprojection_px;
-  *T_est = res->T_endoscope_from_psm;
+  f.positions = res->fit.used;
+  f.renders = res->renders;
+  f.tip = res->tip;
+  f.transform_error_mm = res->transform_error_mm;
+  f.residual_mm = res->fit.mean_error_mm;
+  f.rms_reprojection_px = res->fit.rms_reprojection_px;
+  *T_est = res->fit.T_endoscope_from_psm;
   return f;
 }
 
@@ -147,9 +123,14 @@ std::vector<FixationSamples> ManualBoard(const SyntheticParticipant& who,
 
 // One participant's test (manual or automated): fit the three methods on the calibration board
 // and evaluate them on the test board; appends the sample rows, returns per-method mean errors.
-std::map<std::string, double> EvaluateSession(const StereoRig& rig, const Gaze3dConfig& g3,
-                                              const Gaze3dSession& s, int participant,
-                                              const std::string& test, Gaze3dStudyResult* out) {
+// `rig` is the tracker's (calibrated) rig; `cal_tool[t]` the tracker's position of the tool at
+// calibration target t (nullopt: the tip was not found, the target is left out). Per-target
+// mean estimates of each method are returned in *target_means (for the figure-5.3 views).
+std::map<std::string, double> EvaluateSession(
+    const StereoRig& rig, const Gaze3dConfig& g3, const Gaze3dSession& s,
+    const std::vector<std::optional<Eigen::Vector3d>>& cal_tool_tracker, double depth_bias_mm,
+    int participant, const std::string& test, Gaze3dStudyResult* out,
+    std::map<std::string, std::vector<Eigen::Vector3d>>* target_means) {
   const int window = g3.disparity_window;
   std::vector<Eigen::Vector2d> gl, gr, tl;
   for (size_t t = 0; t < s.calib2d_targets_px.size(); ++t)
@@ -167,34 +148,41 @@ std::map<std::string, double> EvaluateSession(const StereoRig& rig, const Gaze3d
   };
   std::vector<StereoPog> cal_pog;
   std::vector<StereoPgVectors> cal_pg;
-  std::vector<Eigen::Vector3d> cal_tool, cal_tool_handeye;
-  for (const auto& f : s.calibration)
-    for (const auto& pg : Smooth(f.pg, window)) {
+  // Every method calibrates against the same tracker-side tool positions (never the truth).
+  std::vector<Eigen::Vector3d> cal_tool;
+  for (size_t t = 0; t < s.calibration.size(); ++t) {
+    if (!cal_tool_tracker[t]) continue;
+    for (const auto& pg : Smooth(s.calibration[t].pg, window)) {
       cal_pg.push_back(pg);
       cal_pog.push_back(pog2d(pg));
-      cal_tool.push_back(f.p_tool_endoscope_mm);
-      // The one-step calibration sees the tip through the calibrated hand-eye transform.
-      cal_tool_handeye.push_back(s.T_endoscope_est_from_true * f.p_tool_endoscope_mm);
+      cal_tool.push_back(*cal_tool_tracker[t]);
     }
+  }
   std::string why;
   const auto two = CalibrateTwoStep(cal_pog, cal_tool, g3, &why);
   if (!two) throw std::runtime_error("two-step calibration failed: " + why);
-  const auto one = CalibrateOneStep(rig, cal_pg, cal_tool_handeye, g3, &why);
+  const auto one = CalibrateOneStep(rig, cal_pg, cal_tool, g3, &why);
   if (!one) throw std::runtime_error("one-step calibration failed: " + why);
   const auto ray = RayGazeEstimator::Calibrate(rig, cal_pog, cal_tool, g3, &why);
   if (!ray) throw std::runtime_error("ray estimator calibration failed: " + why);
+  const auto ray_dt = RayGazeEstimator::Calibrate(rig, cal_pog, cal_tool, g3, &why, depth_bias_mm);
+  if (!ray_dt) throw std::runtime_error("ray estimator (depth test) calibration failed: " + why);
   const ThesisGaze3dEstimator two_est(rig, g3, two->depth), one_est(rig, g3, one->depth);
 
   std::map<std::string, double> sum;
   std::map<std::string, int> count;
+  for (const auto& m : Gaze3dMethods())
+    (*target_means)[m].assign(s.test.size(), Eigen::Vector3d::Zero());
   for (size_t t = 0; t < s.test.size(); ++t) {
     const auto& f = s.test[t];
+    std::map<std::string, int> n_t;
     const auto smooth = Smooth(f.pg, window);
     for (size_t k = 0; k < smooth.size(); ++k) {
       const auto& pg = smooth[k];
-      const std::optional<Gaze3dEstimate> est[3] = {
-          one_est.Estimate(one->Pog(pg)), two_est.Estimate(pog2d(pg)), ray->Estimate(pog2d(pg))};
-      for (int m = 0; m < 3; ++m) {
+      const std::optional<Gaze3dEstimate> est[4] = {
+          one_est.Estimate(one->Pog(pg)), two_est.Estimate(pog2d(pg)), ray->Estimate(pog2d(pg)),
+          ray_dt->Estimate(pog2d(pg))};
+      for (int m = 0; m < 4; ++m) {
         const std::string& method = Gaze3dMethods()[m];
         if (!est[m]) {
           ++out->invalid_samples;
@@ -213,8 +201,12 @@ std::map<std::string, double> EvaluateSession(const StereoRig& rig, const Gaze3d
         out->samples.push_back(r);
         sum[method] += r.error_mm;
         ++count[method];
+        (*target_means)[method][t] += r.estimate_mm;
+        ++n_t[method];
       }
     }
+    for (const auto& m : Gaze3dMethods())
+      if (n_t[m] > 0) (*target_means)[m][t] /= n_t[m];
   }
   std::map<std::string, double> mean;
   for (const auto& method : Gaze3dMethods()) {
@@ -224,6 +216,55 @@ std::map<std::string, double> EvaluateSession(const StereoRig& rig, const Gaze3d
     mean[method] = sum[method] / count[method];
   }
   return mean;
+}
+
+// A figure-5.3-like view: the left endoscope image (what the left console screen shows) with
+// the tool held at the centre target of the test board and the board behind; every test
+// target's truth (white cross) and each method's mean estimate over its samples (circles),
+// projected through the true endoscope, with a legend.
+cv::Mat DrawGazeScene(RenderedEndoscope& view, const StereoRig& truth,
+                      const std::vector<FixationSamples>& test,
+                      const std::map<std::string, std::vector<Eigen::Vector3d>>& target_means,
+                      const Eigen::Vector3d& rcm, const std::string& title, std::mt19937& rng) {
+  const size_t shown = test.size() / 2;
+  sim::StereoFrame f =
+      view.RenderTool(ToolPoseTowards(test[shown].p_tool_endoscope_mm, rcm), true, rng);
+  cv::Mat img;
+  cv::resize(f.left_bgr, img, cv::Size(), 1.5, 1.5, cv::INTER_CUBIC);
+  auto px = [&](const Eigen::Vector3d& p) -> std::optional<cv::Point> {
+    const auto uv = truth.ProjectLeft(p);
+    if (!uv) return std::nullopt;
+    return cv::Point(static_cast<int>(std::lround(1.5 * uv->x() + 0.25)),
+                     static_cast<int>(std::lround(1.5 * uv->y() + 0.25)));
+  };
+  const std::map<std::string, cv::Scalar> colour = {{"one_step", cv::Scalar(60, 60, 255)},
+                                                    {"two_step", cv::Scalar(255, 160, 40)},
+                                                    {"ray_map", cv::Scalar(0, 230, 255)},
+                                                    {"ray_map_dt", cv::Scalar(255, 80, 255)}};
+  for (size_t t = 0; t < test.size(); ++t) {
+    const auto c = px(test[t].p_tool_endoscope_mm);
+    if (!c) continue;
+    const int arm = t == shown ? 9 : 6;
+    cv::line(img, *c - cv::Point(arm, 0), *c + cv::Point(arm, 0), cv::Scalar(255, 255, 255), 2);
+    cv::line(img, *c - cv::Point(0, arm), *c + cv::Point(0, arm), cv::Scalar(255, 255, 255), 2);
+    for (const auto& m : Gaze3dMethods()) {
+      const auto e = px(target_means.at(m)[t]);
+      if (!e) continue;
+      cv::line(img, *c, *e, colour.at(m), 1, cv::LINE_AA);
+      cv::circle(img, *e, t == shown ? 8 : 5, colour.at(m), 2, cv::LINE_AA);
+    }
+  }
+  int y = 24;
+  cv::putText(img, title + " test: truth (+) and mean estimates", cv::Point(10, y),
+              cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  for (const auto& m : Gaze3dMethods()) {
+    y += 22;
+    cv::circle(img, cv::Point(18, y - 5), 6, colour.at(m), 2, cv::LINE_AA);
+    const auto d = (target_means.at(m)[shown] - test[shown].p_tool_endoscope_mm).norm();
+    cv::putText(img, fmt::format("{}: {:.1f} mm at the held target", m, d), cv::Point(32, y),
+                cv::FONT_HERSHEY_SIMPLEX, 0.55, colour.at(m), 1, cv::LINE_AA);
+  }
+  return img;
 }
 
 std::vector<double> Concat(const std::vector<double>& a, const std::vector<double>& b) {
@@ -246,7 +287,8 @@ Gaze3dStudyConfig Gaze3dStudyConfig::FromConfig(const ConfigNode& root) {
   c.manual_head_shift_pg_sd_px = m.Checked(m.Get<double>("head_shift_pg_sd_px"), 0, 50);
   const ConfigNode h = root["hand_eye"];
   c.hand_eye_positions = static_cast<int>(h.Checked(h.Get<int>("positions"), 3, 1000));
-  c.hand_eye_tip_noise_px = h.Checked(h.Get<double>("tip_noise_px"), 0, 100);
+  c.hand_eye_max_renders =
+      static_cast<int>(h.Checked(h.Get<int>("max_renders"), c.hand_eye_positions, 100000));
   const auto range = h["depth_range_mm"].AsNumbers(2);
   c.hand_eye_min_depth_mm = h.Checked(range[0], 1, 1000);
   c.hand_eye_max_depth_mm = h.Checked(range[1], c.hand_eye_min_depth_mm, 1000);
@@ -257,6 +299,19 @@ Gaze3dStudyConfig Gaze3dStudyConfig::FromConfig(const ConfigNode& root) {
   for (double z : c.depth_test_depths_mm) d.Checked(z, 10, 300);
   c.depth_test_lateral_offset_mm = d.Checked(d.Get<double>("lateral_offset_mm"), 0, 100);
   c.depth_test_lateral_sd_mm = d.Checked(d.Get<double>("lateral_sd_mm"), 0, 50);
+  const ConfigNode rn = root["rendering"];
+  c.endoscope_scene = rn.Get<std::string>("endoscope_scene");
+  c.tip_detector = rn.Get<std::string>("tip_detector");
+  c.image_noise_dn = rn.Checked(rn.Get<double>("image_noise_dn"), 0, 50);
+  c.checkerboard_depths_mm = rn["checkerboard_depths_mm"].AsNumbers();
+  if (c.checkerboard_depths_mm.empty()) rn["checkerboard_depths_mm"].Fail("need at least 1 depth");
+  for (double z : c.checkerboard_depths_mm) rn["checkerboard_depths_mm"].Checked(z, 10, 1000);
+  c.calibration_tool_source = root.Get<std::string>("calibration_tool_source");
+  if (c.calibration_tool_source != "images" && c.calibration_tool_source != "hand_eye")
+    root["calibration_tool_source"].Fail("expected images | hand_eye, got '" +
+                                         c.calibration_tool_source + "'");
+  c.accurate_depth_perception_max_mm =
+      root.Checked(root.Get<double>("accurate_depth_perception_max_mm"), 0, 100);
   return c;
 }
 
@@ -273,6 +328,7 @@ std::pair<double, double> MeanSd(const std::vector<double>& v) {
 Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
   if (o.participants < 1) throw std::invalid_argument("--participants must be at least 1");
   const std::string& sc = o.scenes_dir;
+  // The true endoscope (what the console screens show and the renderer draws).
   const StereoRig rig = LoadStereoRig(ConfigNode::LoadFile(sc + "/endoscope/stereo_default.yaml"));
   const Gaze3dConfig g3 = Gaze3dConfig::LoadFile(sc + "/gaze3d/default.yaml");
   const sim::ParticipantPopulation pop = sim::ParticipantPopulation::FromConfig(
@@ -280,22 +336,82 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
   Gaze3dStudyConfig cfg =
       Gaze3dStudyConfig::FromConfig(ConfigNode::LoadFile(sc + "/gaze3d/study.yaml"));
   if (o.samples_per_target > 0) cfg.samples_per_target = o.samples_per_target;
+  if (o.hand_eye_positions > 0) cfg.hand_eye_positions = o.hand_eye_positions;
+  if (o.checkerboard_depths > 0 &&
+      o.checkerboard_depths < static_cast<int>(cfg.checkerboard_depths_mm.size()))
+    cfg.checkerboard_depths_mm.resize(o.checkerboard_depths);
+  const ConfigNode det_root = ConfigNode::LoadFile(sc + "/" + cfg.tip_detector);
+  const ToolTipDetectorParams detector =
+      ToolTipDetectorParams::FromConfig(det_root["tool_tip_detector"]);
   // Both arms carry instruments with the same wrist (thesis: large needle driver on PSM 1,
-  // pro-grasp on PSM 2); the hand-eye uses the last distal joint, so one kinematic file serves.
+  // pro-grasp on PSM 2); one kinematic file serves.
   const sim::PsmKinematics psm =
       sim::PsmKinematics::LoadFile(sc + "/dvrk/psm_large_needle_driver.yaml");
 
   Gaze3dStudyResult r;
   r.participants = o.participants;
   r.seed = o.seed;
+  r.accurate_depth_perception_max_mm = cfg.accurate_depth_perception_max_mm;
+  r.calibration_tool_source = cfg.calibration_tool_source;
+  std::string why;
+  auto view =
+      RenderedEndoscope::Create(sc + "/" + cfg.endoscope_scene, rig, cfg.image_noise_dn, &why);
+  if (!view) throw std::runtime_error("cannot create the endoscope renderer: " + why);
+  r.gl_renderer = view->GlDescription();
+
+  // Endoscope calibration from rendered checkerboard views (3.6.2): the tracker's rig.
+  std::mt19937 render_rng(o.seed * 7907u + 3u);
+  const auto cal = CalibrateRenderedEndoscope(*view, cfg.checkerboard_depths_mm, render_rng, &why);
+  if (!cal) throw std::runtime_error("endoscope calibration from rendered views failed: " + why);
+  r.endoscope_calibration = *cal;
+  r.renders += cal->result.views_used + cal->result.views_skipped;
+  const StereoRig& rig_cal = cal->result.rig;
+
   // Seeds: one stream per purpose, derived from the study seed.
   Eigen::Isometry3d T_est[2];
-  for (int a = 0; a < 2; ++a)
-    r.hand_eye[a] =
-        RunHandEye(rig, psm, cfg.T_endoscope_from_psm[a], cfg, o.seed * 7919u + 11u * a, &T_est[a]);
+  for (int a = 0; a < 2; ++a) {
+    r.hand_eye[a] = RunHandEye(*view, rig_cal, psm, cfg.T_endoscope_from_psm[a], cfg, detector,
+                               o.seed * 7919u + 11u * a, &T_est[a]);
+    r.renders += r.hand_eye[a].renders;
+  }
   // Maps a true endoscope-frame point to where the tracker believes it is through arm a.
   Eigen::Isometry3d T_est_from_true[2];
   for (int a = 0; a < 2; ++a) T_est_from_true[a] = T_est[a] * cfg.T_endoscope_from_psm[a].inverse();
+  const Eigen::Vector3d rcm1 = cfg.T_endoscope_from_psm[0].translation();
+
+  // The tracker's tool position at each calibration target of a session.
+  std::vector<TipObservation> cal_tips;
+  // Noise-free renders of the automated test's preset positions (the same for everyone).
+  std::map<std::pair<double, std::pair<double, double>>, sim::StereoFrame> preset_frames;
+  auto tracker_tools = [&](const std::vector<FixationSamples>& board, bool preset,
+                           std::mt19937& rng) {
+    std::vector<std::optional<Eigen::Vector3d>> out;
+    for (const auto& f : board) {
+      const Eigen::Vector3d& p = f.p_tool_endoscope_mm;
+      if (cfg.calibration_tool_source == "hand_eye") {
+        out.push_back(T_est_from_true[0] * p);
+        continue;
+      }
+      sim::StereoFrame frame;
+      if (preset) {
+        const auto key = std::make_pair(p.x(), std::make_pair(p.y(), p.z()));
+        auto it = preset_frames.find(key);
+        if (it == preset_frames.end()) {
+          it = preset_frames.emplace(key, view->RenderToolClean(ToolPoseTowards(p, rcm1), false))
+                   .first;
+          ++r.renders;
+        }
+        frame = view->WithNoise(it->second, rng);
+      } else {
+        frame = view->RenderTool(ToolPoseTowards(p, rcm1), false, rng);
+        ++r.renders;
+      }
+      cal_tips.push_back(LocateTip(*view, frame, f.p_tool_endoscope_mm, detector, rig_cal));
+      out.push_back(cal_tips.back().p_triangulated_mm);
+      if (!out.back()) ++r.calibration_targets_skipped;
+    }
+    return out;
+  };
 
   sim::Gaze3dSessionOptions sopt;
   sopt.samples_per_target = cfg.samples_per_target;
@@ -303,11 +419,13 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
     const unsigned pseed = o.seed * 1000003u + 17u * static_cast<unsigned>(i);
     const SyntheticParticipant who = SyntheticParticipant::Sample(pop, rig, pseed);
     std::mt19937 rng(pseed + 5u);
+    std::mt19937 img_rng(pseed + 7u);
 
     // Depth-perception test (4.6): plate end at each depth; PSM 1 placed at the perceived
     // depth (participant bias + scatter along the line of sight) with a lateral hand error.
     std::normal_distribution<double> scatter(0.0, pop.depth_scatter_sd_mm),
         lateral(0.0, cfg.depth_test_lateral_sd_mm);
+    double depth_sum = 0, bias_sum = 0;
     for (double z : cfg.depth_test_depths_mm) {
       const Eigen::Vector3d plate(cfg.depth_test_lateral_offset_mm, 0.0, z);
       const Eigen::Vector3d c = 0.5 * rig.RightCentreMm();
@@ -317,27 +435,47 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
       // eq 4.2 / 4.3 are evaluated from each arm's kinematics, mapped through its hand-eye.
       const double err = (T_est_from_true[0] * tip - T_est_from_true[1] * plate).norm();
       r.depth_test.push_back({i, z, err});
+      depth_sum += err;
+      // Signed depth-perception error as the tracker sees it: the tip's offset from the plate
+      // end along the (calibrated) line of sight from the cameras' midpoint.
+      const Eigen::Vector3d plate_est = T_est_from_true[1] * plate;
+      const Eigen::Vector3d sight = (plate_est - 0.5 * rig_cal.RightCentreMm()).normalized();
+      bias_sum += (T_est_from_true[0] * tip - plate_est).dot(sight);
     }
+    r.depth_bias_estimate_mm.push_back(bias_sum / cfg.depth_test_depths_mm.size());
+    r.depth_perception_mm.push_back(depth_sum / cfg.depth_test_depths_mm.size());
+    r.depth_condition.push_back(r.depth_perception_mm.back() <= cfg.accurate_depth_perception_max_mm
+                                    ? "accurate"
+                                    : "inaccurate");
 
     // Automated test: preset trajectory, the tool exactly at the labels (SimulateSession).
     Gaze3dSession autom = sim::SimulateSession(who, rig, cfg.calibration_board_mm,
                                                cfg.test_board_mm, sopt, pseed + 1000u);
-    autom.T_endoscope_est_from_true = T_est_from_true[0];
     // Manual test: its own 2D calibration (SimulateSession's), then operator-driven boards.
     Gaze3dSession manual = sim::SimulateSession(who, rig, cfg.calibration_board_mm,
                                                 cfg.test_board_mm, sopt, pseed + 2000u);
     manual.calibration =
         ManualBoard(who, cfg.calibration_board_mm, cfg, cfg.samples_per_target, rng);
     manual.test = ManualBoard(who, cfg.test_board_mm, cfg, cfg.samples_per_target, rng);
-    manual.T_endoscope_est_from_true = T_est_from_true[0];
 
     for (const auto& [test, session] :
          {std::pair<std::string, const Gaze3dSession*>{"manual", &manual},
           std::pair<std::string, const Gaze3dSession*>{"automated", &autom}}) {
-      const auto mean = EvaluateSession(rig, g3, *session, i, test, &r);
+      const auto tools = tracker_tools(session->calibration, test == "automated", img_rng);
+      std::map<std::string, std::vector<Eigen::Vector3d>> target_means;
+      const auto mean =
+          EvaluateSession(rig_cal, g3, *session, tools, r.depth_bias_estimate_mm.back(), i, test,
+                          &r, &target_means);
       for (const auto& [method, e] : mean) r.per_participant_mm[method][test].push_back(e);
+      if (o.scene_images && i == 0) {
+        r.scene_images.emplace_back(
+            "fig_5_3_" + test,
+            DrawGazeScene(*view, rig, session->test, target_means, rcm1, test, img_rng));
+        ++r.renders;
+      }
     }
   }
+  r.tip_calibration_positions = SummariseTipErrors(cal_tips);
 
   // Paired one-sided t-tests (4.7).
   auto& pp = r.per_participant_mm;
@@ -347,6 +485,9 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
   r.t_tests["one_step_gt_two_step"] = PairedTTestGreater(both("one_step"), both("two_step"));
   r.t_tests["two_step_gt_ray_map"] = PairedTTestGreater(both("two_step"), both("ray_map"));
   r.t_tests["one_step_gt_ray_map"] = PairedTTestGreater(both("one_step"), both("ray_map"));
+  r.t_tests["two_step_gt_ray_map_dt"] = PairedTTestGreater(both("two_step"), both("ray_map_dt"));
+  r.t_tests["one_step_gt_ray_map_dt"] = PairedTTestGreater(both("one_step"), both("ray_map_dt"));
+  r.t_tests["ray_map_gt_ray_map_dt"] = PairedTTestGreater(both("ray_map"), both("ray_map_dt"));
   return r;
 }
 

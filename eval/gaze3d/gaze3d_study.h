@@ -4,16 +4,25 @@
 // movement) calibration tests on the two boards, judged for the one-step, two-step and ray MAP
 // estimators, with the paired one-sided t-tests of 4.7. Errors are Euclidean distances in mm in
 // the endoscope (left camera) frame. Deterministic for a given seed.
+//
+// Images: the endoscope is calibrated from rendered checkerboard views, and the tool tip is
+// located automatically in rendered stereo images (eval/gaze3d/rendered_tool_views.h) at every
+// hand-eye position and at every calibration-board position; those located tips (with the
+// error they really have) feed the hand-eye and the 3D calibrations. The participants' screens
+// show the true endoscope; the tracker only knows its calibration.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <map>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/calib/tool_tip_detector.h"
 #include "core/config/yaml_config.h"
+#include "eval/gaze3d/rendered_tool_views.h"
 #include "eval/stats/student_t.h"
 
 namespace purkinje::eval {
@@ -26,13 +35,25 @@ struct Gaze3dStudyConfig {
   double manual_tool_tremor_sd_mm = 0.1;
   double manual_head_shift_pg_sd_px = 0.3;
   int hand_eye_positions = 30;
-  double hand_eye_tip_noise_px = 0.5;
+  int hand_eye_max_renders = 200;  // per arm; poses whose tip is not found are redrawn
   double hand_eye_min_depth_mm = 60, hand_eye_max_depth_mm = 120;
   Eigen::Isometry3d T_endoscope_from_psm[2] = {Eigen::Isometry3d::Identity(),
                                                Eigen::Isometry3d::Identity()};  // PSM 1, 2 (truth)
   std::vector<double> depth_test_depths_mm{90, 75, 60};
   double depth_test_lateral_offset_mm = 8.0;
   double depth_test_lateral_sd_mm = 0.5;
+  // Rendering (study.yaml `rendering`).
+  std::string endoscope_scene = "endoscope/default.yaml";  // relative to the scenes folder
+  std::string tip_detector = "tracker/tool_tip_detector.yaml";
+  double image_noise_dn = 2.0;
+  std::vector<double> checkerboard_depths_mm{100, 115, 130, 145, 160};
+  // Where the tracker's tool position during the 3D calibration comes from: "images" (tip
+  // located in both images, triangulated with the calibrated rig) or "hand_eye" (PSM 1
+  // kinematics through its calibrated hand-eye transform, as the thesis' one-step does).
+  std::string calibration_tool_source = "images";
+  // Depth-perception conditions: a participant whose mean depth-test error (4.6) is at most
+  // this is in condition "accurate", otherwise "inaccurate".
+  double accurate_depth_perception_max_mm = 4.0;
   static Gaze3dStudyConfig FromConfig(const ConfigNode& root);
 };
 
@@ -43,12 +64,19 @@ struct Gaze3dStudyOptions {
   std::string scenes_dir = std::string(PURKINJE_SOURCE_DIR) + "/scenes";
   int samples_per_target = 0;  // > 0 overrides study.yaml (for quick runs)
   bool plots = true;           // run gnuplot for the PNG box plots
+  bool scene_images = true;    // figure-5.3-like endoscope views with the gaze drawn in
+  // Quick runs (tests): > 0 overrides study.yaml's hand-eye positions / uses only the first
+  // N checkerboard depths (six views each).
+  int hand_eye_positions = 0;
+  int checkerboard_depths = 0;
 };
 
-/// Method keys: "one_step", "two_step" (thesis 3.6.5 / 3.6.4) and "ray_map" (stronger
-/// estimator, core/gaze3d/ray_gaze_estimator.h). Test keys: "manual", "automated".
+/// Method keys: "one_step", "two_step" (thesis 3.6.5 / 3.6.4), "ray_map" (stronger
+/// estimator, core/gaze3d/ray_gaze_estimator.h) and "ray_map_dt" (the same with the
+/// participant's depth-perception error from the depth test of 4.6 modelled, step 3 there).
+/// Test keys: "manual", "automated".
 inline const std::vector<std::string>& Gaze3dMethods() {
-  static const std::vector<std::string> m{"one_step", "two_step", "ray_map"};
+  static const std::vector<std::string> m{"one_step", "two_step", "ray_map", "ray_map_dt"};
   return m;
 }
 inline const std::vector<std::string>& Gaze3dTests() {
@@ -67,7 +95,8 @@ struct Gaze3dSampleRow {
 
 struct HandEyeFigure {
   int positions = 0;
-  double tip_noise_px = 0;
+  int renders = 0;                // stereo pairs rendered (positions + tips not found)
+  TipErrorSummary tip;            // the tip-localisation error it really had
   double transform_error_mm = 0;  // mean |T_est p - T_true p| over the 30 tool positions
   double residual_mm = 0;         // thesis 4.5 figure: |triangulated tip - T_est p|
   double rms_reprojection_px = 0;
@@ -89,7 +118,21 @@ struct Gaze3dStudyResult {
   std::vector<DepthTestRow> depth_test;
   /// Keyed "<a>_gt_<b>" (see RunGaze3dStudyInMemory); nullopt when the test is undefined.
   std::map<std::string, std::optional<PairedTTest>> t_tests;
-  int invalid_samples = 0;  // estimator returned no point; skipped and counted
+  int invalid_samples = 0;                    // estimator returned no point; skipped and counted
+  RenderedCalibration endoscope_calibration;  // from the rendered checkerboard views
+  std::string gl_renderer;
+  int renders = 0;  // stereo pairs rendered in all
+  /// Tips located at the 3D calibration-board positions (every participant, both tests).
+  TipErrorSummary tip_calibration_positions;
+  int calibration_targets_skipped = 0;  // tip not found: that target's samples left out
+  /// Per participant: mean depth-test error (mm) and its condition ("accurate"/"inaccurate").
+  std::vector<double> depth_perception_mm;
+  std::vector<double> depth_bias_estimate_mm;  // signed, along the line of sight (ray_map_dt)
+  std::vector<std::string> depth_condition;
+  double accurate_depth_perception_max_mm = 0;
+  std::string calibration_tool_source;
+  /// Figure-5.3-like views: (file stem, BGR image).
+  std::vector<std::pair<std::string, cv::Mat>> scene_images;
 };
 
 /// Runs the protocol without writing anything. Throws ConfigError on a bad scene file,

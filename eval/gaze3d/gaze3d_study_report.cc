@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
 
 #include "eval/gaze3d/gaze3d_study.h"
@@ -54,6 +55,26 @@ json StatJson(const std::vector<double>& v) {
   return {{"mean_mm", mean}, {"sd_mm", sd}, {"n", v.size()}};
 }
 
+json TipJson(const TipErrorSummary& t) {
+  return {{"attempts", t.attempts},
+          {"found", t.found},
+          {"mean_px", t.mean_px},
+          {"rms_px", t.rms_px},
+          {"max_px", t.max_px},
+          {"mean_mm", t.mean_mm},
+          {"rms_mm", t.rms_mm},
+          {"max_mm", t.max_mm},
+          {"mean_depth_error_mm", t.mean_depth_error_mm}};
+}
+
+std::string TipRow(const std::string& what, const TipErrorSummary& t) {
+  return fmt::format(
+      "<tr><td>{}</td><td>{} / {}</td><td>{:.3f}</td><td>{:.3f}</td><td>{:.3f}</td><td>{:.3f}"
+      "</td><td>{:.3f}</td><td>{:+.3f}</td></tr>",
+      what, t.found, t.attempts, t.mean_px, t.rms_px, t.max_px, t.mean_mm, t.max_mm,
+      t.mean_depth_error_mm);
+}
+
 std::string Fmt(const json& s) {
   return fmt::format("{:.2f} &plusmn; {:.2f}", s["mean_mm"].get<double>(),
                      s["sd_mm"].get<double>());
@@ -94,11 +115,26 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
   }
   {
     auto f = Open(out / "hand_eye.csv");
-    f << "psm,positions,tip_noise_px,transform_error_mm,residual_mm,rms_reprojection_px\n";
-    for (int a = 0; a < 2; ++a)
-      f << "psm" << a + 1 << ',' << r.hand_eye[a].positions << ',' << r.hand_eye[a].tip_noise_px
-        << ',' << r.hand_eye[a].transform_error_mm << ',' << r.hand_eye[a].residual_mm << ','
-        << r.hand_eye[a].rms_reprojection_px << '\n';
+    f << "psm,positions,renders,tip_rms_px,tip_max_px,tip_mean_mm,transform_error_mm,"
+         "residual_mm,rms_reprojection_px\n";
+    for (int a = 0; a < 2; ++a) {
+      const auto& h = r.hand_eye[a];
+      f << "psm" << a + 1 << ',' << h.positions << ',' << h.renders << ',' << h.tip.rms_px << ','
+        << h.tip.max_px << ',' << h.tip.mean_mm << ',' << h.transform_error_mm << ','
+        << h.residual_mm << ',' << h.rms_reprojection_px << '\n';
+    }
+  }
+  {
+    auto f = Open(out / "conditions.csv");
+    f << "participant,depth_test_mean_error_mm,depth_condition\n";
+    for (size_t i = 0; i < r.depth_perception_mm.size(); ++i)
+      f << i << ',' << r.depth_perception_mm[i] << ',' << r.depth_condition[i] << '\n';
+  }
+  std::vector<std::string> image_files;
+  for (const auto& [stem, img] : r.scene_images) {
+    const std::string name = stem + ".png";
+    if (!cv::imwrite((out / name).string(), img)) throw std::runtime_error("cannot write " + name);
+    image_files.push_back(name);
   }
 
   // --- summary.json ----------------------------------------------------------------------
@@ -131,12 +167,51 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
   }
   for (int a = 0; a < 2; ++a) {
     const auto& h = r.hand_eye[a];
-    j["hand_eye"][fmt::format("psm{}", a + 1)] = {{"positions", h.positions},
-                                                  {"tip_noise_px", h.tip_noise_px},
-                                                  {"transform_error_mm", h.transform_error_mm},
-                                                  {"residual_mm", h.residual_mm},
-                                                  {"rms_reprojection_px", h.rms_reprojection_px}};
+    j["hand_eye"][fmt::format("psm{}", a + 1)] = {
+        {"positions", h.positions},     {"renders", h.renders},
+        {"tip_rms_px", h.tip.rms_px},   {"transform_error_mm", h.transform_error_mm},
+        {"residual_mm", h.residual_mm}, {"rms_reprojection_px", h.rms_reprojection_px}};
+    j["tip_localisation"][fmt::format("hand_eye_psm{}", a + 1)] = TipJson(h.tip);
   }
+  j["tip_localisation"]["calibration_positions"] = TipJson(r.tip_calibration_positions);
+  j["tip_localisation"]["what"] =
+      "bead located by core/calib/tool_tip_detector.h in the rendered stereo images: px = "
+      "|detected - true projection| per image point; mm = |triangulated with the calibrated rig "
+      "- true position|";
+  j["calibration_tool_source"] = r.calibration_tool_source;
+  j["calibration_targets_skipped"] = r.calibration_targets_skipped;
+  j["renders"] = r.renders;
+  j["gl_renderer"] = r.gl_renderer;
+  {
+    const auto& c = r.endoscope_calibration;
+    j["endoscope_calibration"] = {{"views_used", c.result.views_used},
+                                  {"views_skipped", c.result.views_skipped},
+                                  {"rms_left_px", c.result.rms_left_px},
+                                  {"rms_right_px", c.result.rms_right_px},
+                                  {"rms_stereo_px", c.result.rms_stereo_px},
+                                  {"fx_error_px", c.fx_error_px},
+                                  {"cx_error_px", c.cx_error_px},
+                                  {"cy_error_px", c.cy_error_px},
+                                  {"baseline_error_mm", c.baseline_error_mm},
+                                  {"t_error_mm", c.t_error_mm},
+                                  {"rotation_error_deg", c.rotation_error_deg}};
+  }
+  // Per depth-perception condition (participants split by their depth-test error).
+  j["conditions"]["depth_perception"]["accurate_max_mm"] = r.accurate_depth_perception_max_mm;
+  for (const std::string cond : {"accurate", "inaccurate"}) {
+    json& jc = j["conditions"]["depth_perception"][cond];
+    std::vector<int> who;
+    for (size_t i = 0; i < r.depth_condition.size(); ++i)
+      if (r.depth_condition[i] == cond) who.push_back(static_cast<int>(i));
+    jc["participants"] = who;
+    for (const auto& m : Gaze3dMethods()) {
+      std::vector<double> v;
+      for (const auto& t : Gaze3dTests())
+        for (int i : who) v.push_back(r.per_participant_mm.at(m).at(t)[i]);
+      jc["methods"][m]["combined"] = StatJson(v);
+    }
+  }
+  j["scene_images"] = image_files;
   std::vector<double> depth_all;
   std::map<double, std::vector<double>> depth_by;
   for (const auto& d : r.depth_test) {
@@ -161,14 +236,16 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
     {
       auto f = Open(out / "fig_4_11.dat");
       f << "# one_step_manual one_step_automated two_step_manual two_step_automated "
-           "ray_map_manual ray_map_automated (per-participant mean error, mm)\n";
+           "ray_map_manual ray_map_automated ray_map_dt_manual ray_map_dt_automated "
+           "(per-participant mean error, mm)\n";
       for (int i = 0; i < r.participants; ++i) {
         for (const auto& m : Gaze3dMethods())
           for (const auto& t : Gaze3dTests()) f << r.per_participant_mm.at(m).at(t)[i] << ' ';
         f << '\n';
       }
       auto g = Open(out / "fig_4_12.dat");
-      g << "# one_step two_step ray_map (manual then automated, per participant, mm)\n";
+      g << "# one_step two_step ray_map ray_map_dt (manual then automated, per participant, "
+           "mm)\n";
       for (const auto& t : Gaze3dTests())
         for (int i = 0; i < r.participants; ++i) {
           for (const auto& m : Gaze3dMethods()) g << r.per_participant_mm.at(m).at(t)[i] << ' ';
@@ -183,15 +260,17 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
             "set yrange [0:*]\nunset key\n"
             "set output 'fig_4_11.png'\n"
             "set title 'Manual vs automated robot control (cf. thesis fig 4.11)'\n"
-            "set xtics (\"one-step\\nmanual\" 1, \"one-step\\nautomated\" 2, \"two-step\\nmanual\" 3, "
-            "\"two-step\\nautomated\" 4, \"ray MAP\\nmanual\" 5, \"ray MAP\\nautomated\" 6)\n"
-            "set xrange [0.5:6.5]\n"
-            "plot for [i=1:6] 'fig_4_11.dat' using (i):i\n"
+            "set xtics (\"one-step\\nmanual\" 1, \"one-step\\nautomated\" 2, \"two-step\\nmanual\" "
+            "3, "
+            "\"two-step\\nautomated\" 4, \"ray MAP\\nmanual\" 5, \"ray MAP\\nautomated\" 6, "
+            "\"ray MAP+DT\\nmanual\" 7, \"ray MAP+DT\\nautomated\" 8)\n"
+            "set xrange [0.5:8.5]\n"
+            "plot for [i=1:8] 'fig_4_11.dat' using (i):i\n"
             "set output 'fig_4_12.png'\n"
             "set title 'Calibration methods, manual and automated tests (cf. thesis fig 4.12)'\n"
-            "set xtics ('one-step' 1, 'two-step' 2, 'ray MAP' 3)\n"
-            "set xrange [0.5:3.5]\n"
-            "plot for [i=1:3] 'fig_4_12.dat' using (i):i\nunset output\n";
+            "set xtics ('one-step' 1, 'two-step' 2, 'ray MAP' 3, 'ray MAP+DT' 4)\n"
+            "set xrange [0.5:4.5]\n"
+            "plot for [i=1:4] 'fig_4_12.dat' using (i):i\nunset output\n";
     }
     const std::string cmd =
         fmt::format("cd '{}' && gnuplot plots.gp > gnuplot.log 2>&1", fs::absolute(out).string());
@@ -235,16 +314,69 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
     h << "<tr><td>" << name << "</td><td>" << ours << "</td><td>" << thesis << "</td></tr>";
   }
   h << "</table><h2>Hand-eye calibration (4.5)</h2><table><tr><th>PSM</th><th>positions</th><th>"
-       "tip noise (px)</th><th>transform error (mm)</th><th>residual to triangulated tips (mm)"
+       "tip error rms (px)</th><th>transform error (mm)</th><th>residual to triangulated tips (mm)"
        "</th><th>thesis (mm)</th></tr>";
   for (int a = 0; a < 2; ++a)
     h << fmt::format(
-        "<tr><td>PSM {}</td><td>{}</td><td>{:.2f}</td><td>{:.3f}</td><td>{:.3f}</td>"
+        "<tr><td>PSM {}</td><td>{}</td><td>{:.3f}</td><td>{:.3f}</td><td>{:.3f}</td>"
         "<td>{:.2f}</td></tr>",
-        a + 1, r.hand_eye[a].positions, r.hand_eye[a].tip_noise_px,
-        r.hand_eye[a].transform_error_mm, r.hand_eye[a].residual_mm, a == 0 ? 1.85 : 2.05);
-  h << "</table><p>Tip localisation: Gaussian pixel noise (no renderer in this tree). The thesis "
-       "figure is the residual to the triangulated tips.</p><h2>Depth-perception test (4.6)</h2>"
+        a + 1, r.hand_eye[a].positions, r.hand_eye[a].tip.rms_px, r.hand_eye[a].transform_error_mm,
+        r.hand_eye[a].residual_mm, a == 0 ? 1.85 : 2.05);
+  h << "</table><p>The thesis figure is the residual to the triangulated tips; the transform "
+       "error is against the true transform. Tips are located automatically in rendered images "
+    << fmt::format("({}, {} stereo pairs rendered in all).</p>", r.gl_renderer, r.renders)
+    << "<h2>Tip localisation in the rendered images</h2><p>Green bead on the jaw tip, "
+       "core/calib/tool_tip_detector.h; px against the renderer's true projection, mm after "
+       "triangulation with the calibrated endoscope against the true position.</p><table><tr>"
+       "<th>where</th><th>found</th><th>mean px</th><th>rms px</th><th>max px</th><th>mean mm"
+       "</th><th>max mm</th><th>mean depth error mm</th></tr>"
+    << TipRow("hand-eye PSM 1", r.hand_eye[0].tip) << TipRow("hand-eye PSM 2", r.hand_eye[1].tip)
+    << TipRow("3D calibration positions", r.tip_calibration_positions)
+    << fmt::format(
+           "</table><p>3D calibration tool positions from: {}; {} calibration targets left out "
+           "(tip not found).</p>",
+           r.calibration_tool_source, r.calibration_targets_skipped);
+  {
+    const auto& c = r.endoscope_calibration;
+    h << fmt::format(
+        "<h2>Endoscope calibration from rendered checkerboards (3.6.2)</h2><p>{} views used, {} "
+        "skipped; RMS {:.3f} / {:.3f} px (left / right), stereo {:.3f} px; worst |fx error| "
+        "{:.2f} px, |cx| {:.2f} px, |cy| {:.2f} px; baseline error {:.3f} mm, |T - T_true| "
+        "{:.3f} mm, R error {:.3f} deg.</p>",
+        c.result.views_used, c.result.views_skipped, c.result.rms_left_px, c.result.rms_right_px,
+        c.result.rms_stereo_px, c.fx_error_px, c.cx_error_px, c.cy_error_px, c.baseline_error_mm,
+        c.t_error_mm, c.rotation_error_deg);
+  }
+  h << "<h2>By depth-perception condition</h2><p>"
+    << fmt::format(
+           "Participants whose mean depth-test error is at most {:.1f} mm are 'accurate'. Mean "
+           "&plusmn; sd over participants and both tests (see conditions.csv).</p>",
+           r.accurate_depth_perception_max_mm)
+    << "<table><tr><th>method</th><th>accurate</th><th>inaccurate</th></tr>";
+  for (const auto& m : Gaze3dMethods()) {
+    h << "<tr><td>" << m << "</td>";
+    for (const std::string cond : {"accurate", "inaccurate"}) {
+      const json& s = j["conditions"]["depth_perception"][cond];
+      h << "<td>"
+        << (s["methods"][m]["combined"]["n"].get<int>() > 0
+                ? Fmt(s["methods"][m]["combined"]) +
+                      fmt::format(" ({} participants)", s["participants"].size())
+                : std::string("none"))
+        << "</td>";
+    }
+    h << "</tr>";
+  }
+  h << "</table>";
+  if (!image_files.empty()) {
+    h << "<h2>Scene views with the estimated gaze (cf. figure 5.3)</h2><p>Participant 0, left "
+         "endoscope image: the tool held at the centre target, white crosses = true targets, "
+         "circles = each method's mean estimate (red one-step, blue two-step, yellow ray MAP, "
+         "magenta ray MAP with the depth test), "
+         "lines from the truth.</p>";
+    for (const auto& f : image_files)
+      h << "<p><a href='" << f << "'><img src='" << f << "' alt='" << f << "' width='900'></a></p>";
+  }
+  h << "<h2>Depth-perception test (4.6)</h2>"
        "<table><tr><th>depth</th><th>ours (mm)</th><th>thesis (mm)</th></tr>";
   for (const auto& [z, v] : depth_by)
     h << "<tr><td>" << z << " mm</td><td>" << Fmt(StatJson(v)) << "</td><td></td></tr>";
@@ -256,7 +388,8 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
   h << "<h2>Data</h2><ul><li><a href='summary.json'>summary.json</a></li><li><a "
        "href='samples.csv'>samples.csv</a> (every estimate)</li><li><a href='per_participant.csv'>"
        "per_participant.csv</a></li><li><a href='depth_test.csv'>depth_test.csv</a></li><li><a "
-       "href='hand_eye.csv'>hand_eye.csv</a></li></ul></body></html>\n";
+       "href='hand_eye.csv'>hand_eye.csv</a></li><li><a href='conditions.csv'>conditions.csv</a>"
+       "</li></ul></body></html>\n";
   spdlog::info("3D gaze study: {} participants, report in {}", r.participants, out.string());
   for (const auto& m : Gaze3dMethods())
     spdlog::info("  {:9s} manual {} | automated {} mm", m,

@@ -1,5 +1,6 @@
-// The 3D gaze study end to end on 2 participants: summary.json has every key and its figures
-// equal a direct computation from the CSV of every sample; same seed, same result; bad config.
+// The 3D gaze study end to end on 2 participants with rendered endoscope images: summary.json
+// has every key and its figures equal a direct computation from the CSV of every sample; the
+// tip-localisation error is measured; same seed, same result; bad config.
 #include "eval/gaze3d/gaze3d_study.h"
 
 #include <gtest/gtest.h>
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -42,6 +44,7 @@ class Gaze3dStudyRun : public ::testing::Test {
     o.seed = 3;
     o.out_dir = dir_->string();
     o.samples_per_target = 12;
+    o.checkerboard_depths = 3;  // 18 rendered calibration views instead of 30 (test time)
     o.plots = std::system("gnuplot --version > /dev/null 2>&1") == 0;
     plots_ = o.plots;
     rc_ = RunGaze3dStudy(o);
@@ -74,15 +77,17 @@ TEST_F(Gaze3dStudyRun, WritesEveryFileAndKey) {
   }
   const auto& j = *summary_;
   EXPECT_EQ(j["participants"], 2);
-  for (const std::string m : {"one_step", "two_step", "ray_map"})
+  for (const std::string m : {"one_step", "two_step", "ray_map", "ray_map_dt"})
     for (const std::string t : {"manual", "automated", "combined"}) {
       ASSERT_TRUE(j["methods"][m][t].contains("mean_mm")) << m << " " << t;
       ASSERT_TRUE(j["methods"][m][t].contains("sd_mm")) << m << " " << t;
       EXPECT_GT(j["methods"][m][t]["mean_mm"].get<double>(), 0.0);
     }
-  for (const std::string k : {"one_step_manual_gt_automated", "two_step_manual_gt_automated",
-                              "ray_map_manual_gt_automated", "one_step_gt_two_step",
-                              "two_step_gt_ray_map", "one_step_gt_ray_map"}) {
+  for (const std::string k :
+       {"one_step_manual_gt_automated", "two_step_manual_gt_automated",
+        "ray_map_manual_gt_automated", "one_step_gt_two_step", "two_step_gt_ray_map",
+        "one_step_gt_ray_map", "ray_map_dt_manual_gt_automated", "two_step_gt_ray_map_dt",
+        "ray_map_gt_ray_map_dt"}) {
     ASSERT_TRUE(j["t_tests"].contains(k)) << k;
     ASSERT_FALSE(j["t_tests"][k].is_null()) << k;
     for (const char* f : {"t", "df", "p_one_sided", "significant"})
@@ -92,21 +97,45 @@ TEST_F(Gaze3dStudyRun, WritesEveryFileAndKey) {
   EXPECT_EQ(j["t_tests"]["one_step_gt_two_step"]["df"], 3);  // manual + automated pooled
   for (const std::string p : {"psm1", "psm2"}) {
     EXPECT_EQ(j["hand_eye"][p]["positions"], 30);
-    // Goal of issue 5: hand-eye <= 0.5 mm with 0.5 px tip-localisation noise.
+    // Goal of issue 5: hand-eye <= 0.5 mm with the tips located in rendered images.
     EXPECT_LT(j["hand_eye"][p]["transform_error_mm"].get<double>(), 0.5);
+    const auto& tip = j["tip_localisation"]["hand_eye_" + p];
+    EXPECT_GE(tip["found"].get<int>(), 30);
+    EXPECT_GT(tip["rms_px"].get<double>(), 0.0);  // a measured error, not an assumed one
+    EXPECT_LT(tip["rms_px"].get<double>(), 0.5);
     EXPECT_GT(j["hand_eye"][p]["residual_mm"].get<double>(), 0.0);
   }
   for (const std::string z : {"90", "75", "60"})
     EXPECT_TRUE(j["depth_test"]["per_depth"].contains(z)) << z;
   EXPECT_TRUE(j["depth_test"].contains("mean_mm"));
   EXPECT_TRUE(j["depth_test"].contains("sd_mm"));
+  EXPECT_TRUE(j["tip_localisation"].contains("calibration_positions"));
+  EXPECT_EQ(j["calibration_tool_source"], "images");
+  EXPECT_GE(j["endoscope_calibration"]["views_used"].get<int>(), 20);
+  EXPECT_LT(j["endoscope_calibration"]["rms_stereo_px"].get<double>(), 0.5);
+  size_t in_conditions = 0;
+  for (const std::string c : {"accurate", "inaccurate"}) {
+    const auto& jc = j["conditions"]["depth_perception"][c];
+    in_conditions += jc["participants"].size();
+    for (const std::string m : {"one_step", "two_step", "ray_map", "ray_map_dt"})
+      EXPECT_EQ(jc["methods"][m]["combined"]["n"].get<size_t>(), 2 * jc["participants"].size());
+  }
+  EXPECT_EQ(in_conditions, 2u);
+  ASSERT_EQ(j["scene_images"].size(), 2u);
+  for (const auto& f : j["scene_images"]) {
+    EXPECT_GT(fs::file_size(*dir_ / f.get<std::string>()), 10000u) << f;
+    std::ifstream html(*dir_ / "index.html");
+    const std::string text((std::istreambuf_iterator<char>(html)),
+                           std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("src='" + f.get<std::string>() + "'"), std::string::npos) << f;
+  }
 }
 
 TEST_F(Gaze3dStudyRun, FiguresMatchADirectComputationFromTheSamples) {
   ASSERT_EQ(rc_, 0);
   const auto rows = ReadCsv(*dir_ / "samples.csv");
   const int invalid = (*summary_)["invalid_samples"];
-  EXPECT_EQ(static_cast<int>(rows.size()) + invalid, 2 * 2 * 3 * 9 * 12);
+  EXPECT_EQ(static_cast<int>(rows.size()) + invalid, 2 * 2 * 4 * 9 * 12);
   // [method][test][participant] -> (sum, n)
   std::map<std::string, std::map<std::string, std::map<int, std::pair<double, int>>>> acc;
   for (const auto& r : rows) {
@@ -120,7 +149,7 @@ TEST_F(Gaze3dStudyRun, FiguresMatchADirectComputationFromTheSamples) {
     ++a.second;
   }
   std::map<std::string, std::map<std::string, std::vector<double>>> pp;
-  for (const std::string m : {"one_step", "two_step", "ray_map"})
+  for (const std::string m : {"one_step", "two_step", "ray_map", "ray_map_dt"})
     for (const std::string t : {"manual", "automated"}) {
       ASSERT_EQ(acc[m][t].size(), 2u);
       for (const auto& [who, a] : acc[m][t]) pp[m][t].push_back(a.first / a.second);
@@ -129,7 +158,7 @@ TEST_F(Gaze3dStudyRun, FiguresMatchADirectComputationFromTheSamples) {
       EXPECT_NEAR((*summary_)["methods"][m][t]["mean_mm"].get<double>(), mean, 1e-6) << m << t;
       EXPECT_NEAR((*summary_)["methods"][m][t]["sd_mm"].get<double>(), sd, 1e-6) << m << t;
     }
-  for (const std::string m : {"one_step", "two_step", "ray_map"}) {
+  for (const std::string m : {"one_step", "two_step", "ray_map", "ray_map_dt"}) {
     const auto t = PairedTTestGreater(pp[m]["manual"], pp[m]["automated"]);
     ASSERT_TRUE(t);
     const auto& js = (*summary_)["t_tests"][m + "_manual_gt_automated"];
@@ -162,11 +191,15 @@ TEST(Gaze3dStudy, SameSeedSameResult) {
   o.participants = 1;
   o.seed = 9;
   o.samples_per_target = 4;
+  o.scene_images = false;  // fewer renders: 12 checkerboard views, 10 hand-eye positions
+  o.checkerboard_depths = 2;
+  o.hand_eye_positions = 10;
   const auto a = RunGaze3dStudyInMemory(o), b = RunGaze3dStudyInMemory(o);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (size_t i = 0; i < a.samples.size(); ++i)
     EXPECT_EQ(a.samples[i].estimate_mm, b.samples[i].estimate_mm);
   EXPECT_EQ(a.hand_eye[1].transform_error_mm, b.hand_eye[1].transform_error_mm);
+  EXPECT_EQ(a.tip_calibration_positions.mean_px, b.tip_calibration_positions.mean_px);
   o.seed = 10;
   const auto c = RunGaze3dStudyInMemory(o);
   EXPECT_NE(a.depth_test[0].error_mm, c.depth_test[0].error_mm);

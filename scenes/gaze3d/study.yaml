@@ -1,7 +1,7 @@
 # The 3D gaze accuracy protocol of thesis 4.3 / 4.5-4.7, as run by `purkinje study gaze3d`.
 # Parameters the thesis does not give are ours and say so. Frames: endoscope (left camera) frame,
 # mm, +z into the scene. Participants: scenes/gaze3d/participants.yaml; estimators:
-# scenes/gaze3d/default.yaml; endoscope: scenes/endoscope/stereo_default.yaml.
+# scenes/gaze3d/default.yaml; endoscope (truth): scenes/endoscope/stereo_default.yaml.
 samples_per_target: 30        # 100 Hz tracker, 0.3 s of the 2 s hold (thesis 4.3: "two seconds")
 
 # The two 9-position boards of figure 4.8 (3 rows x 3 columns at varying heights). The figure is
@@ -37,13 +37,13 @@ manual:
   tool_tremor_sd_mm: 0.1
   head_shift_pg_sd_px: 0.3
 
-# Hand-eye calibration per PSM (3.6.3, 4.5): 30 tool positions in view at 60-120 mm. The tip is
-# located in both images; the OSMesa renderer is not in this tree, so the localisation error is
-# a stated noise model: Gaussian, per image and axis (0.5 px: an automatic detector; the thesis
-# clicked tips by hand, about 2 px).
+# Hand-eye calibration per PSM (3.6.3, 4.5): 30 tool positions in view at 60-120 mm. Each pose
+# is rendered (rendering below) and the tip bead located in both images by the tracker's
+# detector (scenes/tracker/tool_tip_detector.yaml); poses where it is not found are redrawn, at
+# most max_renders renders per arm. The thesis clicked the tips by hand.
 hand_eye:
   positions: 30
-  tip_noise_px: 0.5
+  max_renders: 120
   depth_range_mm: [60.0, 120.0]
   # T_endoscope_from_psm of each arm (ours): endoscope above the RCMs, looking down at them.
   psm1: {rotation_x_rad: 3.14159265358979, rotation_y_rad: 0.35, translation_mm: [-40.0, 10.0, -40.0]}
@@ -57,3 +57,23 @@ depth_test:
   depths_mm: [90.0, 75.0, 60.0]
   lateral_offset_mm: 8.0
   lateral_sd_mm: 0.5
+
+# Rendered endoscope images (sim/endoscope, OSMesa). The scene file gives the light, render
+# settings and assets; its cameras are replaced by the true endoscope above. image_noise_dn:
+# sd of Gaussian sensor noise per 8-bit channel (ours: a clean CCD at endoscope light levels).
+# The endoscope is calibrated from rendered checkerboard views, six per depth (3.6.2: 30).
+rendering:
+  endoscope_scene: endoscope/default.yaml
+  tip_detector: tracker/tool_tip_detector.yaml
+  image_noise_dn: 2.0
+  checkerboard_depths_mm: [100.0, 115.0, 130.0, 145.0, 160.0]
+
+# The tracker's tool position while the participant looks at it during the 3D calibration:
+# "images" = tip located in both rendered images and triangulated with the calibrated rig;
+# "hand_eye" = PSM 1 kinematics through its calibrated hand-eye transform (the thesis' route).
+# All three methods calibrate against the same positions.
+calibration_tool_source: images
+
+# Depth-perception conditions for the report (ours): participants whose mean depth-test error
+# (4.6) is at most this are "accurate", the others "inaccurate" (thesis 4.6: 6.2 +- 3.6 mm).
+accurate_depth_perception_max_mm: 4.0

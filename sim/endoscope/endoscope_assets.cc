@@ -209,6 +209,19 @@ EndoscopeAsset MarkerSphere() {
   return a;
 }
 
+// A green bead on the tool's tip (the fiducial core/calib/tool_tip_detector.h locates). Emissive
+// like a retro-reflective bead under the coaxial endoscope light: its image is a uniform disc.
+EndoscopeAsset TipMarker() {
+  EndoscopeAsset a{"tip_marker", {}, {}};
+  PhongMaterial m = Mat("tip_marker_green", {0, 0, 0}, 0, 1);
+  m.ambient = Vector3d::Zero();
+  m.emissive = Vector3d(0.15, 0.95, 0.20);
+  a.mesh.UseMaterial(m);
+  a.mesh.AddSphere({0, 0, 0}, kTipMarkerRadiusMm, 24, 48);
+  a.landmarks = {{"centre", {0, 0, 0}}};
+  return a;
+}
+
 }  // namespace
 
 std::vector<EndoscopeAsset> BuildEndoscopeAssets() {
@@ -223,6 +236,7 @@ std::vector<EndoscopeAsset> BuildEndoscopeAssets() {
   out.push_back(Checkerboard());
   out.push_back(PegBoard());
   out.push_back(MarkerSphere());
+  out.push_back(TipMarker());
   return out;
 }
 

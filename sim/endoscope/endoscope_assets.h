@@ -16,6 +16,8 @@
 //    (c * square, r * square, 0) as OpenCV's object points; landmarks `corner_r_c`.
 //  - peg_board: 12 pegs (3 rows x 4), landmarks `peg_1`..`peg_12` at the peg tops.
 //  - marker_sphere: 0.5 mm radius emissive sphere centred at the origin (truth markers).
+//  - tip_marker: kTipMarkerRadiusMm emissive green bead centred at the origin: the tool-tip
+//    fiducial, placed touching the jaw tip (centre kTipMarkerRadiusMm beyond the tip along +z).
 #pragma once
 
 #include <Eigen/Core>
@@ -37,6 +39,7 @@ struct CheckerboardSpec {
 };
 inline constexpr CheckerboardSpec kCheckerboard{};
 inline constexpr double kMarkerRadiusMm = 0.5;
+inline constexpr double kTipMarkerRadiusMm = 0.6;
 
 using Landmarks = std::vector<std::pair<std::string, Eigen::Vector3d>>;
 
