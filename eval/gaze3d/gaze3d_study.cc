@@ -337,6 +337,11 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
       Gaze3dStudyConfig::FromConfig(ConfigNode::LoadFile(sc + "/gaze3d/study.yaml"));
   if (o.samples_per_target > 0) cfg.samples_per_target = o.samples_per_target;
   if (o.hand_eye_positions > 0) cfg.hand_eye_positions = o.hand_eye_positions;
+  if (!o.calibration_tool_source.empty()) {
+    if (o.calibration_tool_source != "images" && o.calibration_tool_source != "hand_eye")
+      throw std::invalid_argument("calibration tool source must be images or hand_eye");
+    cfg.calibration_tool_source = o.calibration_tool_source;
+  }
   if (o.checkerboard_depths > 0 &&
       o.checkerboard_depths < static_cast<int>(cfg.checkerboard_depths_mm.size()))
     cfg.checkerboard_depths_mm.resize(o.checkerboard_depths);

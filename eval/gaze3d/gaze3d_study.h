@@ -69,6 +69,7 @@ struct Gaze3dStudyOptions {
   // N checkerboard depths (six views each).
   int hand_eye_positions = 0;
   int checkerboard_depths = 0;
+  std::string calibration_tool_source;  // non-empty overrides study.yaml (images | hand_eye)
 };
 
 /// Method keys: "one_step", "two_step" (thesis 3.6.5 / 3.6.4), "ray_map" (stronger

@@ -111,7 +111,10 @@ TEST_F(Gaze3dStudyRun, WritesEveryFileAndKey) {
   EXPECT_TRUE(j["depth_test"].contains("sd_mm"));
   EXPECT_TRUE(j["tip_localisation"].contains("calibration_positions"));
   EXPECT_EQ(j["calibration_tool_source"], "images");
-  EXPECT_GE(j["endoscope_calibration"]["views_used"].get<int>(), 20);
+  // 3 checkerboard depths x 6 placements rendered; every board found.
+  EXPECT_EQ(j["endoscope_calibration"]["views_used"].get<int>(), 18);
+  EXPECT_EQ(j["endoscope_calibration"]["views_skipped"].get<int>(), 0);
+  EXPECT_LT(j["endoscope_calibration"]["fx_error_px"].get<double>(), 2.0);
   EXPECT_LT(j["endoscope_calibration"]["rms_stereo_px"].get<double>(), 0.5);
   size_t in_conditions = 0;
   for (const std::string c : {"accurate", "inaccurate"}) {
@@ -191,15 +194,18 @@ TEST(Gaze3dStudy, SameSeedSameResult) {
   o.participants = 1;
   o.seed = 9;
   o.samples_per_target = 4;
-  o.scene_images = false;  // fewer renders: 12 checkerboard views, 10 hand-eye positions
-  o.checkerboard_depths = 2;
-  o.hand_eye_positions = 10;
+  // Fewer renders (test time): 6 checkerboard views, 6 hand-eye positions per arm, the 3D
+  // calibration through the hand-eye (no renders at the calibration holds), no figures.
+  o.scene_images = false;
+  o.checkerboard_depths = 1;
+  o.hand_eye_positions = 6;
+  o.calibration_tool_source = "hand_eye";
   const auto a = RunGaze3dStudyInMemory(o), b = RunGaze3dStudyInMemory(o);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (size_t i = 0; i < a.samples.size(); ++i)
     EXPECT_EQ(a.samples[i].estimate_mm, b.samples[i].estimate_mm);
   EXPECT_EQ(a.hand_eye[1].transform_error_mm, b.hand_eye[1].transform_error_mm);
-  EXPECT_EQ(a.tip_calibration_positions.mean_px, b.tip_calibration_positions.mean_px);
+  EXPECT_EQ(a.hand_eye[0].tip.mean_px, b.hand_eye[0].tip.mean_px);
   o.seed = 10;
   const auto c = RunGaze3dStudyInMemory(o);
   EXPECT_NE(a.depth_test[0].error_mm, c.depth_test[0].error_mm);
