@@ -42,6 +42,42 @@ TEST(RayGazeEstimator, RemovesKnownPerEyeAffineBiasExactly) {
   }
 }
 
+// A participant who converges b = 6 mm beyond every target (depth-perception error along the
+// line of sight from the cameras' midpoint, thesis 4.6). Without the model the per-eye affine
+// correction absorbs the bias only approximately (the disparity error varies as 1/z^2); with
+// the measured b the estimate is the target again (exact data, prior floor aside).
+TEST(RayGazeEstimator, ModelledDepthPerceptionErrorIsUndone) {
+  const StereoRig rig = testing::DefaultEndoscope();
+  const double b = 6.0;
+  const Eigen::Vector3d mid = 0.5 * rig.RightCentreMm();
+  auto seen = [&](const Eigen::Vector3d& p) -> Eigen::Vector3d {
+    return p + b * (p - mid).normalized();
+  };
+  std::vector<StereoPog> pogs;
+  std::vector<Eigen::Vector3d> tools;
+  for (const auto& p : testing::CalibrationBoard()) {
+    pogs.push_back({*rig.ProjectLeft(seen(p)), *rig.ProjectRight(seen(p))});
+    tools.push_back(p);
+  }
+  std::string why;
+  const auto with = RayGazeEstimator::Calibrate(rig, pogs, tools, Gaze3dConfig{}, &why, b);
+  const auto without = RayGazeEstimator::Calibrate(rig, pogs, tools, Gaze3dConfig{}, &why);
+  ASSERT_TRUE(with && without) << why;
+  EXPECT_EQ(with->depth_perception_bias_mm(), b);
+  double worst_with = 0, mean_without = 0;
+  for (const auto& p : testing::TestBoard()) {
+    const StereoPog pog{*rig.ProjectLeft(seen(p)), *rig.ProjectRight(seen(p))};
+    const auto e1 = with->Estimate(pog), e0 = without->Estimate(pog);
+    ASSERT_TRUE(e1 && e0);
+    worst_with = std::max(worst_with, (e1->p_endoscope_mm - p).norm());
+    mean_without += (e0->p_endoscope_mm - p).norm() / testing::TestBoard().size();
+  }
+  std::printf("depth bias 6 mm: worst error with the model %.4f mm, mean without %.3f mm\n",
+              worst_with, mean_without);
+  EXPECT_LT(worst_with, 0.05);
+  EXPECT_GT(mean_without, 10 * worst_with);
+}
+
 TEST(RayGazeEstimator, AStrayCalibrationFixationDoesNotPullTheCorrection) {
   // 9 targets x 20 noisy samples; one target's samples are off by 60 px in the left eye (the
   // participant looked elsewhere). The robust (Cauchy) fit keeps the correction close to identity.
