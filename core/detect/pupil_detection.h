@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/detect/pupil_validity.h"
 #include "core/geometry/ellipse.h"
 
 namespace purkinje {
@@ -37,7 +38,15 @@ struct PupilDetection {
   int feature_points = 0;           // edge points offered to the fit
   int inliers = 0;
   Eigen::Vector2d rough_center_px{0, 0};  // before contour fitting (gradient centre etc.)
+  std::optional<PupilValidity> validity;  // the checks it passed (final detector)
   PupilStageTimes times;
+};
+
+/// An ellipse the detector fitted but refused (pupil_validity.h): e.g. the sliver of a pupil
+/// under a closing lid. Reported so the tracker can call the frame a blink.
+struct PupilRejection {
+  Ellipse ellipse;  // full-image pixels
+  PupilValidity validity;
 };
 
 /// Optional intermediate products for the `--steps-out` views (thesis figs 3.14-3.21).
@@ -51,7 +60,8 @@ struct PupilDebug {
   cv::Mat filtered, edges;  // CV_8U, `fine_roi`-sized (baseline: binary image, `roi`)
   std::optional<Eigen::Vector2d> rough_center_px;
   std::vector<Eigen::Vector2d> ray_ends_px, candidates_px, feature_points_px, inliers_px;
-  std::optional<Ellipse> ellipse;  // final ellipse if any
+  std::optional<Ellipse> ellipse;  // final ellipse if any (also when the validity check refused it)
+  std::optional<PupilValidity> validity;
 };
 
 }  // namespace purkinje

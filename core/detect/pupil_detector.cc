@@ -31,11 +31,9 @@ cv::Rect CenteredRoi(const Eigen::Vector2d& c, const cv::Size& size, const cv::S
   return {x, y, w, h};
 }
 
-std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(const cv::Mat& gray8,
-                                                                      const cv::Rect& roi_in,
-                                                                      const PupilPrior& prior,
-                                                                      const cv::Mat& glint_mask,
-                                                                      PupilDebug* debug) const {
+std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(
+    const cv::Mat& gray8, const cv::Rect& roi_in, const PupilPrior& prior,
+    const cv::Mat& glint_mask, PupilDebug* debug, PupilRejection* rejection) const {
   const auto t0 = Clock::now();
   if (gray8.empty() || gray8.type() != CV_8UC1) return std::nullopt;
   if (!glint_mask.empty() && (glint_mask.size() != gray8.size() || glint_mask.type() != CV_8UC1))
@@ -117,6 +115,20 @@ std::optional<PupilDetection> GradientStarburstRansacDetector::Detect(const cv::
   d.ellipse = fit->ellipse;
   d.ellipse.cx += fine_off.x();
   d.ellipse.cy += fine_off.y();
+  // Beyond the thesis: is the winner a pupil (dark inside, bright outside along most of its
+  // boundary, round enough, not much larger or smaller than the last one)? A closing lid
+  // leaves a sliver that still holds an ellipse (pupil_validity.h).
+  const PupilValidity validity =
+      CheckPupilValidity(gray8, d.ellipse, prior.major_axis_px, params_.validity);
+  if (debug) {
+    debug->validity = validity;
+    debug->ellipse = d.ellipse;
+  }
+  if (!validity.valid) {
+    if (rejection) *rejection = PupilRejection{d.ellipse, validity};
+    return std::nullopt;
+  }
+  d.validity = validity;
   d.center_px = d.ellipse.Center();
   d.diameter_px = 2 * d.ellipse.a;
   d.feature_points = static_cast<int>(in.points_px.size());

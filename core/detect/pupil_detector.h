@@ -25,10 +25,13 @@ class PupilDetector {
   /// `gray8`: full CV_8UC1 eye image. `roi`: search window in it (the rough ROI around the
   /// Haar eye or the last pupil; clipped to the image). `glint_mask`: empty, or CV_8UC1 of the
   /// full image size, nonzero on glints. `debug`: filled with intermediate products if given.
-  /// Returns nullopt when there is no plausible pupil (blink, closed eye, empty ROI).
+  /// Returns nullopt when there is no plausible pupil (blink, closed eye, empty ROI). When a
+  /// fitted ellipse was refused by the validity checks and `rejection` is given, it is filled
+  /// (detectors without such checks leave it alone).
   virtual std::optional<PupilDetection> Detect(const cv::Mat& gray8, const cv::Rect& roi,
                                                const PupilPrior& prior, const cv::Mat& glint_mask,
-                                               PupilDebug* debug = nullptr) const = 0;
+                                               PupilDebug* debug = nullptr,
+                                               PupilRejection* rejection = nullptr) const = 0;
   virtual std::string Name() const = 0;
 };
 
@@ -37,12 +40,15 @@ class PupilDetector {
 /// with the previous pupil (rough >= 1.5 x, fine >= 2 x its major axis + 20 px) and the fine ROI
 /// is at least the rough ROI, so large pupils (high magnification) are not cut.
 /// Confidence = inlier share x clamp(mean normal gradient of the inliers / 20 grey levels/px).
+/// Beyond the thesis, the RANSAC winner must pass CheckPupilValidity (params.validity):
+/// boundary contrast, axis ratio and, with a previous pupil, size change.
 class GradientStarburstRansacDetector : public PupilDetector {
  public:
   explicit GradientStarburstRansacDetector(PupilParams params) : params_(std::move(params)) {}
   std::optional<PupilDetection> Detect(const cv::Mat& gray8, const cv::Rect& roi,
                                        const PupilPrior& prior, const cv::Mat& glint_mask,
-                                       PupilDebug* debug = nullptr) const override;
+                                       PupilDebug* debug = nullptr,
+                                       PupilRejection* rejection = nullptr) const override;
   std::string Name() const override { return "final"; }
   const PupilParams& params() const { return params_; }
 

@@ -90,6 +90,8 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
     b.subpixel_refinement = BoolOr(s, "subpixel_refinement", b.subpixel_refinement);
     b.normalize_contrast = BoolOr(s, "normalize_contrast", b.normalize_contrast);
     b.prefer_first_candidate = BoolOr(s, "prefer_first_candidate", b.prefer_first_candidate);
+    b.pupil_side_max_fraction =
+        NumOr(s, "pupil_side_max_fraction", b.pupil_side_max_fraction, 0, 1);
     b.max_contrast_gain = NumOr(s, "max_contrast_gain", b.max_contrast_gain, 1, 64);
     b.min_contrast_range = NumOr(s, "min_contrast_range", b.min_contrast_range, 0, 255);
   }
@@ -111,6 +113,17 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
         NumOr(s, "confidence_full_gradient", r.confidence_full_gradient, 1e-3, 1e4);
     const ConfigNode seed = s["seed"];
     r.seed = static_cast<unsigned long long>(seed.Checked(seed.As<int>(), 0, 2147483647));
+  }
+  if (root.Has("validity")) {
+    const ConfigNode s = root["validity"];
+    PupilValidityParams& v = p.validity;
+    v.enabled = BoolOr(s, "enabled", v.enabled);
+    v.boundary_samples = IntOr(s, "boundary_samples", v.boundary_samples, 8, 4096);
+    v.edge_offset_px = NumOr(s, "edge_offset_px", v.edge_offset_px, 0.5, 50);
+    v.min_edge_contrast = NumOr(s, "min_edge_contrast", v.min_edge_contrast, 0, 255);
+    v.min_boundary_support = NumOr(s, "min_boundary_support", v.min_boundary_support, 0, 1);
+    v.min_axis_ratio = NumOr(s, "min_axis_ratio", v.min_axis_ratio, 0, 1);
+    v.max_size_change = NumOr(s, "max_size_change", v.max_size_change, 1, 100);
   }
   {
     const ConfigNode s = root["baseline"];

@@ -7,6 +7,7 @@
 #include <opencv2/core/types.hpp>
 
 #include "core/config/yaml_config.h"
+#include "core/detect/pupil_validity.h"
 
 namespace purkinje {
 
@@ -61,6 +62,12 @@ struct StarburstParams {
   // the thesis rule hands RANSAC the limbus (rendered v1 dark iris: 18.5 px -> 0.04 px), but on
   // clean synthetic eyes the first candidate is sometimes a glint-mask rim (0.17 px error).
   bool prefer_first_candidate = false;
+  // Beyond the thesis, 0 = off: a ray keeps the stronger of its candidates whose inner side
+  // (2 sigma inside) is within this fraction of the edge's jump (outer level - pupil level)
+  // of the pupil's grey level, i.e. a pupil edge; the limbus of a dark iris has the iris
+  // inside and loses, although its step is the stronger. Falls back to the thesis rule when
+  // no candidate of the ray qualifies.
+  double pupil_side_max_fraction = 0;
   bool normalize_contrast = true;
   double max_contrast_gain = 4.0;
   double min_contrast_range = 32;  // 1st..99th percentile range below which nothing is stretched
@@ -108,6 +115,7 @@ struct PupilParams {
   StarburstParams starburst;
   RansacParams ransac;
   BaselineParams baseline;
+  PupilValidityParams validity;  // optional `validity` section (beyond the thesis)
 };
 
 /// Reads the five sections from a tracker config root. Every field listed in

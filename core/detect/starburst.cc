@@ -26,6 +26,7 @@ bool Inside(const cv::Mat& m, const Eigen::Vector2d& p) {
 struct Candidate {
   double r = 0;
   double step = 0;
+  bool pupil_side = true;  // the level just inside is close to the pupil's (see below)
 };
 
 }  // namespace
@@ -113,6 +114,23 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
         (Bilinear(filtered_f, q.x(), y1) - Bilinear(filtered_f, q.x(), y0)) / (y1 - y0));
   };
 
+  // Beyond the thesis (pupil_side_max_fraction > 0): the pupil's own grey level, the 25th
+  // percentile of the filtered image in a 9x9 window at the centre (glints are brighter and
+  // smaller than a quarter of it). A pupil edge has the pupil on its inner side; the limbus of
+  // a dark iris, the stronger step on such eyes, has the iris there.
+  double pupil_level = 0;
+  const double side_px = std::max(2.0, 2 * p.gaussian_sigma_px);
+  if (p.pupil_side_max_fraction > 0) {
+    std::vector<float> win;
+    const int cx = static_cast<int>(std::lround(center_px.x()));
+    const int cy = static_cast<int>(std::lround(center_px.y()));
+    for (int y = std::max(0, cy - 4); y <= std::min(gray8.rows - 1, cy + 4); ++y)
+      for (int x = std::max(0, cx - 4); x <= std::min(gray8.cols - 1, cx + 4); ++x)
+        win.push_back(filtered_f.at<float>(y, x));
+    std::nth_element(win.begin(), win.begin() + win.size() / 4, win.end());
+    pupil_level = win[win.size() / 4];
+  }
+
   out.ray_length_px = prev_major_px && *prev_major_px > 0 ? p.ray_length_factor * *prev_major_px
                                                           : p.max_ray_length_px;
   const int max_r = static_cast<int>(std::floor(out.ray_length_px));
@@ -145,7 +163,19 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
       const double step =
           Bilinear(filtered_f, xp.x(), xp.y()) - Bilinear(filtered_f, xm.x(), xm.y());
       if (step <= 0) continue;
-      cands.push_back({static_cast<double>(r), step});
+      Candidate cand{static_cast<double>(r), step, true};
+      if (p.pupil_side_max_fraction > 0) {
+        // Inner and outer level 2 sigma either side of the crossing: the inner one must be
+        // within pupil_side_max_fraction of the jump (outer - pupil level) above the pupil.
+        const Eigen::Vector2d xi = center_px + std::max(0.0, r - side_px) * dir;
+        const Eigen::Vector2d xo = center_px + (r + side_px) * dir;
+        if (Inside(gray8, xo)) {
+          const double in = Bilinear(filtered_f, xi.x(), xi.y()) - pupil_level;
+          const double jump = Bilinear(filtered_f, xo.x(), xo.y()) - pupil_level;
+          cand.pupil_side = in <= p.pupil_side_max_fraction * jump;
+        }
+      }
+      cands.push_back(cand);
       out.candidates_px.push_back(x);
       last_r = r;
       last_pix = pix;
@@ -155,12 +185,19 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
     if (cands.empty()) continue;
     // Thesis: the candidate with the larger intensity step. Option: the first one from the
     // centre (the pupil edge of a dark pupil even when the limbus step is stronger).
-    const Candidate best = p.prefer_first_candidate
-                               ? cands.front()
-                               : *std::max_element(cands.begin(), cands.end(),
-                                                   [](const Candidate& a, const Candidate& b) {
-                                                     return a.step < b.step;
-                                                   });
+    // Beyond the thesis: with pupil_side_max_fraction > 0 the stronger of the candidates with
+    // the pupil on their inner side, when there is one (the thesis rule otherwise).
+    const bool any_pupil_side =
+        std::any_of(cands.begin(), cands.end(), [](const Candidate& c) { return c.pupil_side; });
+    const Candidate best =
+        p.prefer_first_candidate
+            ? cands.front()
+            : *std::max_element(cands.begin(), cands.end(),
+                                [&](const Candidate& a, const Candidate& b) {
+                                  if (any_pupil_side && a.pupil_side != b.pupil_side)
+                                    return !a.pupil_side;  // a pupil-side candidate ranks higher
+                                  return a.step < b.step;
+                                });
     double r_sub = best.r;
     if (p.subpixel_refinement) {
       // Beyond the thesis: move to the maximum of the directional derivative along the ray

@@ -37,11 +37,9 @@ double IsoperimetricQuotient(double area, double perimeter) {
   return perimeter > 0 ? 4 * std::numbers::pi * area / (perimeter * perimeter) : 0.0;
 }
 
-std::optional<PupilDetection> ThresholdPupilDetector::Detect(const cv::Mat& gray8,
-                                                             const cv::Rect& roi_in,
-                                                             const PupilPrior& /*prior*/,
-                                                             const cv::Mat& /*glint_mask*/,
-                                                             PupilDebug* debug) const {
+std::optional<PupilDetection> ThresholdPupilDetector::Detect(
+    const cv::Mat& gray8, const cv::Rect& roi_in, const PupilPrior& /*prior*/,
+    const cv::Mat& /*glint_mask*/, PupilDebug* debug, PupilRejection*) const {
   const auto t0 = Clock::now();
   if (gray8.empty() || gray8.type() != CV_8UC1) return std::nullopt;
   const cv::Rect roi = roi_in & cv::Rect(0, 0, gray8.cols, gray8.rows);

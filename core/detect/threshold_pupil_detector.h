@@ -23,7 +23,8 @@ class ThresholdPupilDetector : public PupilDetector {
   explicit ThresholdPupilDetector(PupilParams params) : params_(std::move(params)) {}
   std::optional<PupilDetection> Detect(const cv::Mat& gray8, const cv::Rect& roi,
                                        const PupilPrior& prior, const cv::Mat& glint_mask,
-                                       PupilDebug* debug = nullptr) const override;
+                                       PupilDebug* debug = nullptr,
+                                       PupilRejection* rejection = nullptr) const override;
   std::string Name() const override { return "baseline"; }
 
  private:

@@ -5,6 +5,17 @@ namespace purkinje {
 namespace {
 nlohmann::json Vec(const Eigen::Vector2d& v) { return nlohmann::json::array({v.x(), v.y()}); }
 
+nlohmann::json EllipseJson(const Ellipse& e) {
+  return {{"cx", e.cx}, {"cy", e.cy}, {"a", e.a}, {"b", e.b}, {"angle_deg", e.angle_deg}};
+}
+
+nlohmann::json ValidityJson(const PupilValidity& v) {
+  nlohmann::json j = {{"boundary_support", v.boundary_support}, {"axis_ratio", v.axis_ratio}};
+  j["size_change"] = v.size_change ? nlohmann::json(*v.size_change) : nlohmann::json();
+  if (!v.valid) j["reason"] = v.reason;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json EyeFrameResultToJson(const std::string& image, const std::string& eye,
@@ -23,10 +34,16 @@ nlohmann::json EyeFrameResultToJson(const std::string& image, const std::string&
     j["pupil_ellipse"] = {
         {"cx", e.cx}, {"cy", e.cy}, {"a", e.a}, {"b", e.b}, {"angle_deg", e.angle_deg}};
     j["pupil_diameter_px"] = r.pupil->diameter_px;
+    if (r.pupil->validity) j["pupil_validity"] = ValidityJson(*r.pupil->validity);
   } else {
     j["pupil_center_px"] = nullptr;
     j["pupil_ellipse"] = nullptr;
     j["pupil_diameter_px"] = nullptr;
+  }
+  // An ellipse the validity checks refused in this frame (why the state may be `blink`).
+  if (r.rejected_pupil && !r.pupil) {
+    j["rejected_pupil"] = {{"ellipse", EllipseJson(r.rejected_pupil->ellipse)},
+                           {"validity", ValidityJson(r.rejected_pupil->validity)}};
   }
   j["glints"] = nlohmann::json::array();
   for (const auto& g : r.glints) j["glints"].push_back({{"led", g.led}, {"px", Vec(g.px)}});

@@ -4,6 +4,9 @@
 //   glints [{led, px: [u, v]}], missing_glints [led], pupil_glint_px [{led, px}] (pupil centre
 //   minus glint), glint_candidates, glint_method (template | previous_frame), ms (total) and
 //   ms_stages {localize, pupil, pupil_rough, pupil_contour, pupil_fit, glint}.
+//   pupil_validity {boundary_support, axis_ratio, size_change} with a pupil (final detector);
+//   rejected_pupil {ellipse, validity {..., reason}} when the validity checks refused an
+//   ellipse and no pupil was found (core/detect/pupil_validity.h).
 // Pupil fields are null when no pupil was found; glint_method / locate_method null when unused.
 #pragma once
 

@@ -53,6 +53,7 @@ TrackerParams LoadTrackerParams(const ConfigNode& root) {
       t["lost_frames_before_cascade"].Checked(t.Get<int>("lost_frames_before_cascade"), 0, 10000));
   p.blink_min_confidence =
       t["blink_min_confidence"].Checked(t.Get<double>("blink_min_confidence"), 0, 1);
+  p.search_on_track_loss = t.GetOr<bool>("search_on_track_loss", p.search_on_track_loss);
   p.glint = LoadGlintParams(root);
   p.localizer = LoadEyeLocalizerParams(root);
   return p;
@@ -74,39 +75,56 @@ void EyeTracker::Reset() {
   gap_frames_ = 0;
 }
 
+std::optional<PupilDetection> EyeTracker::DetectIn(const cv::Mat& gray, const cv::Rect& roi,
+                                                   const PupilPrior& prior, EyeFrameResult& r,
+                                                   TrackerDebug* debug) const {
+  const auto t0 = Clock::now();
+  PupilRejection rejection;
+  rejection.validity.valid = true;  // "nothing refused" until the detector says otherwise
+  std::optional<PupilDetection> d =
+      detector_.Detect(gray, roi, prior, cv::Mat(), debug ? &debug->pupil : nullptr, &rejection);
+  r.ms.pupil_ms += MsSince(t0);
+  if (!rejection.validity.valid) r.rejected_pupil = rejection;
+  if (d) r.ms.pupil_stages = d->times;
+  if (d && d->confidence < params_.blink_min_confidence) d.reset();
+  return d;
+}
+
+bool EyeTracker::Search(const cv::Mat& gray, EyeFrameResult& r, TrackerDebug* debug) const {
+  const auto t0 = Clock::now();
+  const std::optional<EyeLocation> eye = localizer_.Locate(gray);
+  r.ms.localize_ms += MsSince(t0);
+  if (debug) debug->eye = eye;
+  if (!eye) return false;
+  r.locate_method = eye->method;
+  r.pupil_roi = WindowAround(eye->pupil_guess_px, params_.rough_roi_px, gray.size());
+  if (r.pupil_roi.area() > 0) r.pupil = DetectIn(gray, r.pupil_roi, PupilPrior{}, r, debug);
+  return true;
+}
+
 EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
   const auto t_start = Clock::now();
   EyeFrameResult r;
   const bool valid = !gray.empty() && gray.type() == CV_8UC1;
   // Tracking mode while the last pupil is known (tracking, or a short gap after it).
-  r.search_mode = !last_pupil_.has_value();
+  const bool tracking_mode = last_pupil_.has_value();
+  r.search_mode = !tracking_mode;
 
-  PupilPrior prior;
   bool eye_found = false;
-  if (valid && !r.search_mode) {
+  if (valid && tracking_mode) {
+    PupilPrior prior;
     prior.center_px = last_pupil_->center_px;
     prior.major_axis_px = 2.0 * last_pupil_->ellipse.a;
     r.pupil_roi = WindowAround(last_pupil_->center_px, params_.fine_roi_px, gray.size());
     eye_found = true;
-  } else if (valid) {
-    const auto t0 = Clock::now();
-    const std::optional<EyeLocation> eye = localizer_.Locate(gray);
-    r.ms.localize_ms = MsSince(t0);
-    if (debug) debug->eye = eye;
-    if (eye) {
-      eye_found = true;
-      r.locate_method = eye->method;
-      r.pupil_roi = WindowAround(eye->pupil_guess_px, params_.rough_roi_px, gray.size());
+    r.pupil = DetectIn(gray, r.pupil_roi, prior, r, debug);
+    if (!r.pupil && params_.search_on_track_loss) {
+      // Beyond the thesis: the pupil may have jumped (saccade, head slip); search this frame.
+      r.search_mode = true;
+      Search(gray, r, debug);
     }
-  }
-
-  if (eye_found && r.pupil_roi.area() > 0) {
-    const auto t0 = Clock::now();
-    r.pupil =
-        detector_.Detect(gray, r.pupil_roi, prior, cv::Mat(), debug ? &debug->pupil : nullptr);
-    r.ms.pupil_ms = MsSince(t0);
-    if (r.pupil) r.ms.pupil_stages = r.pupil->times;
-    if (r.pupil && r.pupil->confidence < params_.blink_min_confidence) r.pupil.reset();
+  } else if (valid) {
+    eye_found = Search(gray, r, debug);
   }
 
   if (r.pupil) {
@@ -157,7 +175,7 @@ EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
       r.missing_glints = template_->led_ids();
     else
       r.missing_glints = template_ids_;
-    if (!r.search_mode) {
+    if (tracking_mode) {
       // A short gap in tracking mode: a blink (or a lash across the pupil). After
       // lost_frames_before_cascade such frames the pupil is given up and the next frame
       // searches with the localiser (cascade) again.
@@ -166,6 +184,8 @@ EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
         last_pupil_.reset();
         gap_frames_ = 0;
       }
+    } else if (r.rejected_pupil) {
+      state_ = TrackState::kBlink;  // an eye, and a pupil-like ellipse the lid cuts
     } else {
       state_ = eye_found ? TrackState::kSearching : TrackState::kLost;
     }

@@ -11,11 +11,17 @@
 //  kTracking  pupil found in this frame;
 //  kBlink     pupil not found in tracking mode: a short gap with the eye still where it
 //             was (a blink, a lash). After `lost_frames_before_cascade` such frames in a row
-//             the pupil is given up and the next frame runs in search mode;
+//             the pupil is given up and the next frame runs in search mode. Also in search
+//             mode when the detector fitted an ellipse but its validity checks refused it
+//             (core/detect/pupil_validity.h: a lid over the pupil);
 //  kSearching search mode ran, the localiser found an eye, the detector no pupil;
 //  kLost      search mode ran and the localiser found no eye at all (closed lid, no eye in
 //             view, unusable frame).
 // A detection with confidence below `blink_min_confidence` counts as "pupil not found".
+// Beyond the thesis (`search_on_track_loss`): when tracking mode finds no pupil, the same
+// frame is searched again in search mode (localiser, no prior). A saccade or head jump moves
+// the pupil out of the fine ROI, and waiting `lost_frames_before_cascade` frames before the
+// cascade runs again loses those frames.
 //
 // All positions are full-image pixels. The tracker holds only the state the thesis carries
 // between frames (last pupil, last glints, gap length); Reset() forgets it.
@@ -45,6 +51,7 @@ struct TrackerParams {
   cv::Size fine_roi_px{120, 120};  // A.1, tracking mode
   int lost_frames_before_cascade = 5;
   double blink_min_confidence = 0.2;
+  bool search_on_track_loss = true;  // beyond the thesis, see above
   GlintParams glint;
   EyeLocalizerParams localizer;
 };
@@ -77,9 +84,10 @@ struct EyeFrameResult {
   std::optional<EyeLocateMethod> locate_method;  // set in search mode when an eye was found
   cv::Rect pupil_roi;                            // window given to the detector
   std::optional<PupilDetection> pupil;
-  double confidence = 0;                    // the pupil's confidence, 0 without a pupil
-  std::vector<IdentifiedGlint> glints;      // template order, found ones only
-  std::vector<std::string> missing_glints;  // template LEDs not identified in this frame
+  std::optional<PupilRejection> rejected_pupil;  // last ellipse refused by the validity checks
+  double confidence = 0;                         // the pupil's confidence, 0 without a pupil
+  std::vector<IdentifiedGlint> glints;           // template order, found ones only
+  std::vector<std::string> missing_glints;       // template LEDs not identified in this frame
   std::vector<PupilGlintVector> pupil_glint_px;
   std::optional<GlintMatch::Method> glint_method;
   int glint_candidates = 0;
@@ -123,6 +131,15 @@ class EyeTracker {
   std::optional<PupilDetection> last_pupil_;
   std::optional<GlintMatch> last_glints_;
   int gap_frames_ = 0;
+
+  // One detector call in the given window (prior empty in search mode), the confidence
+  // floor applied.
+  std::optional<PupilDetection> DetectIn(const cv::Mat& gray, const cv::Rect& roi,
+                                         const PupilPrior& prior, EyeFrameResult& r,
+                                         TrackerDebug* debug) const;
+  // Search mode: localiser, then the detector in the rough ROI around its pupil guess.
+  // Returns whether an eye was found.
+  bool Search(const cv::Mat& gray, EyeFrameResult& r, TrackerDebug* debug) const;
 };
 
 }  // namespace purkinje

@@ -16,7 +16,8 @@ class DarkRegionDetector : public PupilDetector {
  public:
   explicit DarkRegionDetector(double confidence = 0.9) : confidence_(confidence) {}
   std::optional<PupilDetection> Detect(const cv::Mat& gray, const cv::Rect& roi, const PupilPrior&,
-                                       const cv::Mat&, PupilDebug* debug) const override {
+                                       const cv::Mat&, PupilDebug* debug,
+                                       PupilRejection*) const override {
     ++calls;
     if (debug) debug->roi = roi;
     cv::Mat bin = gray(roi) < 60;
@@ -67,7 +68,9 @@ TEST(EyeTracker, LoadsParams) {
 
 TEST(EyeTracker, SearchTrackBlinkLostAndReacquire) {
   DarkRegionDetector det;
-  EyeTracker tr(Params(), det, GlintTemplate::FromPositions({"c", "n", "t"}, kLayout));
+  TrackerParams params = Params();
+  params.search_on_track_loss = false;  // the thesis' state machine
+  EyeTracker tr(params, det, GlintTemplate::FromPositions({"c", "n", "t"}, kLayout));
 
   // Frame 0: search mode finds the eye, the pupil and all three glints via the template.
   const Eigen::Vector2d p0(300, 240), g0(301.4, 246.2);
@@ -128,6 +131,30 @@ TEST(EyeTracker, SearchTrackBlinkLostAndReacquire) {
   EXPECT_EQ(r.glints[0].led, "c");
   EXPECT_EQ(r.glints[1].led, "t");
   EXPECT_EQ(r.missing_glints, std::vector<std::string>{"n"});
+}
+
+// Beyond the thesis: a tracking-mode miss searches the same frame, so a pupil that jumped out
+// of the fine ROI (saccade, head slip, a new sequence) is found at once, not 5 frames later.
+TEST(EyeTracker, SearchOnTrackLossFindsAJumpedPupil) {
+  DarkRegionDetector det;
+  ASSERT_TRUE(Params().search_on_track_loss);  // the default
+  EyeTracker tr(Params(), det, GlintTemplate::FromPositions({"c", "n", "t"}, kLayout));
+  auto r = tr.Process(EyeFrame({200, 240}, {201.4, 246.2}));
+  ASSERT_EQ(r.state, TrackState::kTracking);
+  // 240 px to the right: outside the 120x120 fine ROI around the last pupil.
+  const Eigen::Vector2d p1(440, 250);
+  r = tr.Process(EyeFrame(p1, {441.4, 256.2}));
+  EXPECT_TRUE(r.search_mode);
+  EXPECT_TRUE(r.locate_method);
+  EXPECT_EQ(r.state, TrackState::kTracking);
+  ASSERT_TRUE(r.pupil);
+  EXPECT_LT((r.pupil->center_px - p1).norm(), 0.5);
+  EXPECT_EQ(r.glints.size(), 3u);
+  // Lids closed: still a blink (tracking-mode gap) although the search ran and found no eye.
+  r = tr.Process(Blank());
+  EXPECT_TRUE(r.search_mode);
+  EXPECT_EQ(r.state, TrackState::kBlink);
+  EXPECT_FALSE(r.pupil);
 }
 
 TEST(EyeTracker, LowConfidenceCountsAsNoPupil) {

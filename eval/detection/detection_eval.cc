@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -62,7 +63,8 @@ DetectionEvalResult EvaluateDetection(const DetectionEvalOptions& o) {
           dir.string(), (fs::path(o.repo_root) / c.at("hardware").get<std::string>()).string(),
           o.tracker_config, det, &out.skipped_corrupt);
       for (auto& r : results) r.image = name + "/" + r.image;
-      out.rows.push_back({name, det, ComputeDetectionMetrics(truth, results, o.metrics)});
+      out.rows.push_back({name, det, ComputeDetectionMetrics(truth, results, o.metrics),
+                          ListDetectionFailures(truth, results, o.failure_error_px, o.metrics)});
       auto& dets = all_det[det];
       dets.insert(dets.end(), results.begin(), results.end());
     }
@@ -75,10 +77,12 @@ DetectionEvalResult EvaluateDetection(const DetectionEvalOptions& o) {
   }
   for (const std::string& det : o.detectors) {
     out.rows.push_back(
-        {"all", det, ComputeDetectionMetrics(all_truth["all"], all_det[det], o.metrics)});
+        {"all", det, ComputeDetectionMetrics(all_truth["all"], all_det[det], o.metrics), {}});
     out.rows.push_back(
-        {"all_but_blink", det,
-         ComputeDetectionMetrics(all_but_blink_truth["all_but_blink"], all_det[det], o.metrics)});
+        {"all_but_blink",
+         det,
+         ComputeDetectionMetrics(all_but_blink_truth["all_but_blink"], all_det[det], o.metrics),
+         {}});
   }
   return out;
 }
@@ -86,6 +90,7 @@ DetectionEvalResult EvaluateDetection(const DetectionEvalOptions& o) {
 namespace {
 
 std::string Pct(double f) { return fmt::format("{:.1f} %", 100 * f); }
+std::string Px(double v) { return std::isfinite(v) ? fmt::format("{:.3f}", v) : "inf"; }
 
 }  // namespace
 
@@ -98,6 +103,16 @@ void WriteDetectionReport(const DetectionEvalResult& r, const DetectionEvalOptio
   j["skipped_corrupt"] = r.skipped_corrupt;
   for (const auto& row : r.rows) j["results"][row.detector][row.condition] = row.metrics.ToJson();
   std::ofstream(fs::path(out_dir) / "report.json") << j.dump(2) << '\n';
+  {
+    JsonlWriter fw((fs::path(out_dir) / "failures.jsonl").string());
+    for (const auto& row : r.rows)
+      for (const auto& f : row.failures) {
+        nlohmann::json fj = ToJson(f);
+        fj["detector"] = row.detector;
+        fj["condition"] = row.condition;
+        fw.Write(fj);
+      }
+  }
 
   std::ofstream md(fs::path(out_dir) / "report.md");
   md << "# Eye-feature detection on the synthetic benchmark set\n\n";
@@ -105,14 +120,17 @@ void WriteDetectionReport(const DetectionEvalResult& r, const DetectionEvalOptio
       "Dataset `{}`, tracker parameters `{}`. Pupil error is the distance from the "
       "detected centre to the centre of the ellipse fitted to the imaged pupil "
       "boundary (truth `pupil_ellipse`); `to 3D` is the distance to the refracted "
-      "image of the 3D pupil centre. Glint id: same LED within {:.0f} px.\n\n",
+      "image of the 3D pupil centre. `p95 px` is over detected frames only; `p95 strict` "
+      "counts a missed pupil as an infinite error (inf when more than 5 % are missed). "
+      "Glint id: same LED within {:.0f} px.\n\n",
       o.dataset_dir, o.tracker_config, o.metrics.glint_id_radius_px);
   for (const std::string& det : o.detectors) {
     md << "## Detector `" << det << "`\n\n";
-    md << "| condition | frames | pupil frames | median px | p95 px | to 3D px | <=1 px | <=2 px "
+    md << "| condition | frames | pupil frames | median px | p95 px (detected) | p95 strict px "
+          "| to 3D px | <=1 px | <=2 px "
           "| <=5 px | major/minor axis px | angle deg | glint id | glint px | blink false det. "
           "| ms |\n";
-    md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& row : r.rows) {
       if (row.detector != det) continue;
       const DetectionMetrics& m = row.metrics;
@@ -121,17 +139,54 @@ void WriteDetectionReport(const DetectionEvalResult& r, const DetectionEvalOptio
         return it == m.detection_rate_within_px.end() ? std::string("-") : Pct(it->second);
       };
       md << fmt::format(
-          "| {} | {} | {} | {:.3f} | {:.3f} | {:.3f} | {} | {} | {} | {:.2f}/{:.2f} | {:.1f} | {} "
-          "| {:.3f} | {} | {:.2f} |\n",
+          "| {} | {} | {} | {:.3f} | {:.3f} | {} | {:.3f} | {} | {} | {} | {:.2f}/{:.2f} | {:.1f} "
+          "| {} | {:.3f} | {} | {:.2f} |\n",
           row.condition, m.frames, m.pupil_frames, m.pupil_error_median_px, m.pupil_error_p95_px,
-          m.pupil_to_3d_center_median_px, rate(1), rate(2), rate(5), m.major_axis_error_median_px,
-          m.minor_axis_error_median_px, m.angle_error_median_deg,
+          Px(m.pupil_error_p95_strict_px), m.pupil_to_3d_center_median_px, rate(1), rate(2),
+          rate(5), m.major_axis_error_median_px, m.minor_axis_error_median_px,
+          m.angle_error_median_deg,
           m.glints_visible ? Pct(m.glint_identification_rate) : std::string("-"),
           m.glint_error_median_px,
           m.blink_frames ? fmt::format("{}/{}", m.blink_false_detections, m.blink_frames)
                          : std::string("-"),
           m.ms_median);
     }
+    md << "\n";
+  }
+  // Failure counts per condition, then the failed frames themselves (the first few of each
+  // kind per condition; failures.jsonl has them all).
+  constexpr int kListed = 8;
+  md << fmt::format(
+      "## Failed frames\n\nA pupil frame fails when the visible pupil is missed or its centre "
+      "is more than {:.0f} px off; a closed-lid frame when a pupil is reported; a frame with "
+      "visible glints when one of them is not identified. All of them: `failures.jsonl`.\n\n",
+      o.failure_error_px);
+  md << "| detector | condition | missed | off target | blink false det. | glints missed |\n";
+  md << "|---|---|---:|---:|---:|---:|\n";
+  for (const auto& row : r.rows) {
+    if (row.condition == "all" || row.condition == "all_but_blink") continue;
+    int n[4] = {0, 0, 0, 0};
+    for (const auto& f : row.failures) ++n[static_cast<int>(f.kind)];
+    md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", row.detector, row.condition, n[0], n[1],
+                      n[2], n[3]);
+  }
+  md << "\n";
+  for (const auto& row : r.rows) {
+    if (row.failures.empty()) continue;
+    md << fmt::format("### `{}` on {}\n\n", row.detector, row.condition);
+    int listed[4] = {0, 0, 0, 0};
+    for (const auto& f : row.failures) {
+      if (listed[static_cast<int>(f.kind)]++ >= kListed) continue;
+      md << fmt::format("- {} {} {}: state {}", f.image, f.eye, ToString(f.kind), f.state);
+      if (f.pupil_error_px >= 0) md << fmt::format(", pupil error {:.2f} px", f.pupil_error_px);
+      if (f.glints_visible)
+        md << fmt::format(", glints {}/{}", f.glints_identified, f.glints_visible);
+      md << "\n";
+    }
+    for (int k = 0; k < 4; ++k)
+      if (listed[k] > kListed)
+        md << fmt::format("- ... and {} more {}\n", listed[k] - kListed,
+                          ToString(static_cast<DetectionFailure::Kind>(k)));
     md << "\n";
   }
   md << fmt::format("Corrupt images skipped: {}.\n", r.skipped_corrupt);

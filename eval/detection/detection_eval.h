@@ -17,12 +17,14 @@ struct DetectionEvalOptions {
   std::string tracker_config = "scenes/tracker/default.yaml";
   std::vector<std::string> detectors{"final", "baseline"};
   DetectionMetricsOptions metrics;
+  double failure_error_px = 5;  // a pupil farther than this from the truth is a failure
 };
 
 struct ConditionMetrics {
   std::string condition;
   std::string detector;
   DetectionMetrics metrics;
+  std::vector<DetectionFailure> failures;  // per condition rows only (empty for all*)
 };
 
 struct DetectionEvalResult {
@@ -43,8 +45,9 @@ std::vector<DetectionResult> TrackConditionDirectory(const std::string& dir,
 /// naming the file if the dataset is incomplete.
 DetectionEvalResult EvaluateDetection(const DetectionEvalOptions& options);
 
-/// Writes `report.md` (tables per detector, the thesis-style goals checked) and
-/// `report.json` into `out_dir`.
+/// Writes `report.md` (tables per detector, failure counts and the failed frames),
+/// `report.json` and `failures.jsonl` (one record per failed frame, with `detector` and
+/// `condition`; see DetectionFailure) into `out_dir`.
 void WriteDetectionReport(const DetectionEvalResult& result, const DetectionEvalOptions& options,
                           const std::string& out_dir);
 

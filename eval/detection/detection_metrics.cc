@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace purkinje::eval {
@@ -61,6 +62,8 @@ double Percentile(std::vector<double> v, double p) {
   const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * (v.size() - 1);
   const size_t lo = static_cast<size_t>(std::floor(pos));
   const size_t hi = std::min(lo + 1, v.size() - 1);
+  if (std::isinf(v[lo]) || (pos > lo && std::isinf(v[hi])))
+    return std::numeric_limits<double>::infinity();
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 
@@ -71,7 +74,7 @@ DetectionMetrics ComputeDetectionMetrics(const std::vector<DetectionTruth>& trut
   for (const auto& d : detections) by_key[{d.image, d.eye}] = &d;
 
   DetectionMetrics m;
-  std::vector<double> err, err3d, da, db, dang, gerr, ms;
+  std::vector<double> err, err_strict, err3d, da, db, dang, gerr, ms;
   std::map<double, int> within;
   for (const auto& t : truth) {
     ++m.frames;
@@ -90,6 +93,7 @@ DetectionMetrics ComputeDetectionMetrics(const std::vector<DetectionTruth>& trut
         ++m.pupil_detected;
         const double e = (*d->pupil_center_px - t.pupil_ellipse.Center()).norm();
         err.push_back(e);
+        err_strict.push_back(e);
         err3d.push_back((*d->pupil_center_px - t.pupil_center_px).norm());
         for (double th : opt.rate_thresholds_px)
           if (e <= th) ++within[th];
@@ -100,6 +104,8 @@ DetectionMetrics ComputeDetectionMetrics(const std::vector<DetectionTruth>& trut
             dang.push_back(
                 AxisAngleDifferenceDeg(d->pupil_ellipse->angle_deg, t.pupil_ellipse.angle_deg));
         }
+      } else {
+        err_strict.push_back(std::numeric_limits<double>::infinity());  // a miss
       }
     }
     for (const auto& tg : t.glints) {
@@ -119,6 +125,7 @@ DetectionMetrics ComputeDetectionMetrics(const std::vector<DetectionTruth>& trut
   }
   m.pupil_error_median_px = Percentile(err, 50);
   m.pupil_error_p95_px = Percentile(err, 95);
+  m.pupil_error_p95_strict_px = Percentile(err_strict, 95);
   double sum = 0;
   for (double e : err) sum += e;
   m.pupil_error_mean_px = err.empty() ? 0 : sum / err.size();
@@ -146,6 +153,9 @@ nlohmann::json DetectionMetrics::ToJson() const {
           {"pupil_detected", pupil_detected},
           {"pupil_error_median_px", pupil_error_median_px},
           {"pupil_error_p95_px", pupil_error_p95_px},
+          {"pupil_error_p95_strict_px", std::isfinite(pupil_error_p95_strict_px)
+                                            ? nlohmann::json(pupil_error_p95_strict_px)
+                                            : nlohmann::json()},
           {"pupil_error_mean_px", pupil_error_mean_px},
           {"pupil_to_3d_center_median_px", pupil_to_3d_center_median_px},
           {"detection_rate_within_px", rates},
@@ -161,6 +171,84 @@ nlohmann::json DetectionMetrics::ToJson() const {
           {"blink_false_detections", blink_false_detections},
           {"blink_false_detection_rate", blink_false_detection_rate},
           {"ms_median", ms_median}};
+}
+
+const char* ToString(DetectionFailure::Kind k) {
+  switch (k) {
+    case DetectionFailure::Kind::kMissed:
+      return "missed";
+    case DetectionFailure::Kind::kOffTarget:
+      return "off_target";
+    case DetectionFailure::Kind::kBlinkFalseDetection:
+      return "blink_false_detection";
+    case DetectionFailure::Kind::kGlintsMissed:
+      return "glints_missed";
+  }
+  return "?";
+}
+
+nlohmann::json ToJson(const DetectionFailure& f) {
+  return {{"image", f.image},
+          {"eye", f.eye},
+          {"kind", ToString(f.kind)},
+          {"state", f.state},
+          {"pupil_error_px",
+           f.pupil_error_px >= 0 ? nlohmann::json(f.pupil_error_px) : nlohmann::json()},
+          {"glints_visible", f.glints_visible},
+          {"glints_identified", f.glints_identified}};
+}
+
+std::vector<DetectionFailure> ListDetectionFailures(const std::vector<DetectionTruth>& truth,
+                                                    const std::vector<DetectionResult>& detections,
+                                                    double max_error_px,
+                                                    const DetectionMetricsOptions& opt) {
+  std::map<std::pair<std::string, std::string>, const DetectionResult*> by_key;
+  for (const auto& d : detections) by_key[{d.image, d.eye}] = &d;
+  std::vector<DetectionFailure> out;
+  for (const auto& t : truth) {
+    const auto it = by_key.find({t.image, t.eye});
+    const DetectionResult* d = it == by_key.end() ? nullptr : it->second;
+    DetectionFailure f;
+    f.image = t.image;
+    f.eye = t.eye;
+    f.state = d ? d->state : "";
+    const bool has_pupil = d && d->pupil_center_px.has_value();
+    if (has_pupil) f.pupil_error_px = (*d->pupil_center_px - t.pupil_ellipse.Center()).norm();
+    if (t.blink >= opt.blink_closed_threshold) {
+      if (has_pupil) {
+        f.kind = DetectionFailure::Kind::kBlinkFalseDetection;
+        out.push_back(f);
+      }
+      continue;
+    }
+    for (const auto& tg : t.glints) {
+      if (!tg.visible) continue;
+      ++f.glints_visible;
+      if (!d) continue;
+      for (const auto& dg : d->glints)
+        if (dg.led == tg.led) {
+          if ((dg.px - tg.px).norm() <= opt.glint_id_radius_px) ++f.glints_identified;
+          break;
+        }
+    }
+    if (t.pupil_visible_fraction >= opt.min_visible_fraction) {
+      if (!has_pupil) {
+        f.kind = DetectionFailure::Kind::kMissed;
+        out.push_back(f);
+        continue;
+      }
+      if (f.pupil_error_px > max_error_px) {
+        f.kind = DetectionFailure::Kind::kOffTarget;
+        out.push_back(f);
+        continue;
+      }
+    }
+    if (f.glints_identified < f.glints_visible) {
+      f.kind = DetectionFailure::Kind::kGlintsMissed;
+      out.push_back(f);
+    }
+  }
+  return out;
 }
 
 }  // namespace purkinje::eval

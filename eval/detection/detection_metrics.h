@@ -77,7 +77,11 @@ struct DetectionMetrics {
   int frames = 0;          // all frames
   int pupil_frames = 0;    // frames where the pupil is visible
   int pupil_detected = 0;  // ... and the detector reported one
+  // Over detected frames only (a missed pupil does not enter them).
   double pupil_error_median_px = 0, pupil_error_p95_px = 0, pupil_error_mean_px = 0;
+  // 95th percentile over all pupil frames, a missed pupil counting as an infinite error:
+  // +infinity when more than 5 % of the visible pupils are missed (written as null in JSON).
+  double pupil_error_p95_strict_px = 0;
   double pupil_to_3d_center_median_px = 0;            // vs the refracted 3D centre (see header)
   std::map<double, double> detection_rate_within_px;  // threshold -> fraction of pupil_frames
   double major_axis_error_median_px = 0, minor_axis_error_median_px = 0;
@@ -98,7 +102,27 @@ DetectionMetrics ComputeDetectionMetrics(const std::vector<DetectionTruth>& trut
                                          const std::vector<DetectionResult>& detections,
                                          const DetectionMetricsOptions& options = {});
 
-/// Percentile with linear interpolation (p in [0, 100]); 0 for an empty sample.
+/// Percentile with linear interpolation (p in [0, 100]); 0 for an empty sample. Values may be
+/// +infinity: a percentile whose interpolation touches an infinite value is +infinity.
 double Percentile(std::vector<double> values, double p);
+
+/// One frame the detector got wrong, for the report's per-frame failure list.
+struct DetectionFailure {
+  enum class Kind { kMissed, kOffTarget, kBlinkFalseDetection, kGlintsMissed };
+  std::string image, eye;
+  Kind kind = Kind::kMissed;
+  std::string state;           // the tracker's state in that frame
+  double pupil_error_px = -1;  // kOffTarget (and detected kGlintsMissed frames); -1 otherwise
+  int glints_visible = 0, glints_identified = 0;
+};
+const char* ToString(DetectionFailure::Kind k);
+nlohmann::json ToJson(const DetectionFailure& f);
+
+/// Frames that fail: a visible pupil missed or off by more than `max_error_px`, a pupil
+/// reported on a closed lid, or a visible glint not identified. Truth order.
+std::vector<DetectionFailure> ListDetectionFailures(const std::vector<DetectionTruth>& truth,
+                                                    const std::vector<DetectionResult>& detections,
+                                                    double max_error_px,
+                                                    const DetectionMetricsOptions& options = {});
 
 }  // namespace purkinje::eval

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 namespace purkinje::eval {
 namespace {
 
@@ -60,6 +63,55 @@ TEST(DetectionMetrics, MissingDetectionCountsAsMiss) {
   EXPECT_EQ(m.pupil_frames, 1);
   EXPECT_EQ(m.pupil_detected, 0);
   EXPECT_DOUBLE_EQ(m.detection_rate_within_px.at(5), 0.0);
+  EXPECT_TRUE(std::isinf(m.pupil_error_p95_strict_px));
+  EXPECT_TRUE(m.ToJson()["pupil_error_p95_strict_px"].is_null());
+}
+
+TEST(DetectionMetrics, StrictP95CountsMissesAsInfinite) {
+  // 40 frames with errors 0.0, 0.1, ..., 3.9 px, then frame 39 missed: the detected-only p95
+  // ignores the miss; the strict one sees it as the largest error.
+  std::vector<DetectionTruth> truth;
+  std::vector<DetectionResult> det;
+  for (int i = 0; i < 40; ++i) {
+    const std::string name = "f" + std::to_string(i);
+    truth.push_back(Truth(name, 100));
+    if (i < 39) det.push_back(Detect(name, 100 + 0.1 * i));
+  }
+  const DetectionMetrics m = ComputeDetectionMetrics(truth, det);
+  EXPECT_EQ(m.pupil_detected, 39);
+  EXPECT_NEAR(m.pupil_error_p95_px, 0.1 * 0.95 * 38, 1e-9);
+  // Position 0.95 x 39 = 37.05 lies between 3.7 and 3.8 px: finite, above the detected one.
+  EXPECT_NEAR(m.pupil_error_p95_strict_px, 3.7 + 0.05 * 0.1, 1e-9);
+  // Three misses (> 5 %): infinite.
+  det.resize(37);
+  EXPECT_TRUE(std::isinf(ComputeDetectionMetrics(truth, det).pupil_error_p95_strict_px));
+}
+
+TEST(DetectionFailures, ListsEachKind) {
+  std::vector<DetectionTruth> truth{Truth("ok", 100), Truth("far", 200), Truth("miss", 300),
+                                    Truth("lid", 400, 1.0), Truth("lid_ok", 500, 1.0)};
+  std::vector<DetectionResult> det{Detect("ok", 100), Detect("far", 206), Detect("lid", 400)};
+  det[0].glints = {{"L0", {110, 120}}, {"L1", {90, 120}}};  // both right
+  det.push_back(Detect("lid_ok", 500));
+  det.back().pupil_center_px.reset();
+  det.back().pupil_ellipse.reset();
+  const auto f = ListDetectionFailures(truth, det, 5.0);
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_EQ(f[0].image, "far");
+  EXPECT_EQ(f[0].kind, DetectionFailure::Kind::kOffTarget);
+  EXPECT_NEAR(f[0].pupil_error_px, 6.0, 1e-12);
+  EXPECT_EQ(f[1].image, "miss");
+  EXPECT_EQ(f[1].kind, DetectionFailure::Kind::kMissed);
+  EXPECT_EQ(f[1].glints_visible, 2);
+  EXPECT_EQ(f[2].image, "lid");
+  EXPECT_EQ(f[2].kind, DetectionFailure::Kind::kBlinkFalseDetection);
+  EXPECT_EQ(ToJson(f[2])["kind"], "blink_false_detection");
+  // A good pupil with a misidentified glint is a glint failure.
+  det[0].glints[1].px = {80, 120};
+  const auto g = ListDetectionFailures(truth, det, 5.0);
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_EQ(g[0].kind, DetectionFailure::Kind::kGlintsMissed);
+  EXPECT_EQ(g[0].glints_identified, 1);
 }
 
 TEST(DetectionMetrics, ParsesRecords) {
@@ -79,6 +131,10 @@ TEST(Percentile, Interpolates) {
   EXPECT_DOUBLE_EQ(Percentile({1, 2, 3, 4}, 50), 2.5);
   EXPECT_DOUBLE_EQ(Percentile({}, 50), 0.0);
   EXPECT_DOUBLE_EQ(Percentile({5}, 95), 5.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(Percentile({1, 2, 3, inf}, 50), 2.5);
+  EXPECT_TRUE(std::isinf(Percentile({1, 2, 3, inf}, 95)));
+  EXPECT_DOUBLE_EQ(Percentile({1, 2, inf}, 50), 2.0);
 }
 
 }  // namespace

@@ -48,6 +48,10 @@ starburst:                   # A.2.2 (section 3.4.2 step 3)
   # with a dark iris the limbus step is the stronger (rendered v1 dark iris: 18.5 -> 0.04 px),
   # but on clean synthetic eyes a glint-mask rim is sometimes first (0.17 px). false = thesis.
   prefer_first_candidate: false
+  # Beyond the thesis (0 = off): of a ray's candidates keep the stronger one that has the pupil
+  # on its inner side (level 2 sigma inside within this fraction of the edge's jump above the
+  # pupil level); the dark iris' limbus, the stronger step, has the iris inside.
+  pupil_side_max_fraction: 0.25
   # Beyond the thesis: stretch the ROI's 1st..99th percentiles to 0..255 (gain <= max) before
   # the Gaussian and Canny, so the absolute Canny thresholds also work in dark images.
   normalize_contrast: true
@@ -74,6 +78,19 @@ ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   # Beyond the thesis: refuse when the inliers are fewer than this share of the feature points.
   min_inlier_fraction: 0.25
   seed: 1
+
+# Beyond the thesis: checks on the RANSAC winner of the final detector before it is reported
+# as a pupil (core/detect/pupil_validity.h). A lid closing over the pupil leaves a dark sliver
+# whose arc, lid line and lashes still hold an ellipse; the thesis accepts it (blink false
+# detections). Thresholds measured on the default benchmark set (see PUPIL_NOTES.md).
+validity:
+  enabled: true
+  boundary_samples: 72       # points spread evenly in angle over the ellipse
+  edge_offset_px: 2.0        # sample this far inside and outside the boundary, along the normal
+  min_edge_contrast: 4.0     # grey levels: outside minus inside for a point to count as pupil edge
+  min_boundary_support: 0.75 # share of the boundary points that must count (visible pupil edge)
+  min_axis_ratio: 0.65       # b/a; a pupil seen <= ~50 deg off axis, not a sliver between lids
+  max_size_change: 1.3       # major axis vs the previous frame's (tracking mode), either way
 
 baseline:                    # the initial threshold algorithm (3.4.1)
   # Fraction of ROI pixels set to black by the histogram threshold. The thesis gives no value
@@ -108,3 +125,7 @@ tracker:
   lost_frames_before_cascade: 5   # re-run the Haar cascade after this many lost frames
   cascade: haarcascade_eye.xml     # from opencv-data
   blink_min_confidence: 0.2
+  # Beyond the thesis: a tracking-mode frame without pupil is searched again at once (localiser
+  # + rough ROI) instead of only after lost_frames_before_cascade frames; a saccade or head slip
+  # that leaves the fine ROI then costs one detector call, not 5 frames.
+  search_on_track_loss: true
