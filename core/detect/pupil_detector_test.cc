@@ -141,7 +141,12 @@ TEST(PupilDetector, SweepMeetsTheSyntheticAccuracyGoal) {
   // 40 random pupils (size 24-60 px across, eccentricity, angle, sub-pixel position) with
   // glints and noise, on small frames to keep the test fast; tracking and search mode.
   // Goal of issue 3 on clean frames: median <= 0.25 px, 95th percentile <= 1 px.
-  const PupilParams p = Defaults();
+  PupilParams p = Defaults();
+  // The validity floor of the default file is set for the benchmark hardware (pupils >= 30 px
+  // across, b/a >= 0.65); this sweep's small frames hold pupils 24-60 px across with b/a down
+  // to 0.6, so its floor is set to match (the accuracy goals below are unchanged).
+  p.validity.min_major_axis_px = 20;
+  p.validity.min_axis_ratio = 0.55;
   const auto final_det = MakePupilDetector("final", p);
   const auto base_det = MakePupilDetector("baseline", p);
   std::mt19937_64 rng(2026);

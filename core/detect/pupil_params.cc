@@ -124,6 +124,7 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
     v.min_boundary_support = NumOr(s, "min_boundary_support", v.min_boundary_support, 0, 1);
     v.min_axis_ratio = NumOr(s, "min_axis_ratio", v.min_axis_ratio, 0, 1);
     v.max_size_change = NumOr(s, "max_size_change", v.max_size_change, 1, 100);
+    v.min_major_axis_px = NumOr(s, "min_major_axis_px", v.min_major_axis_px, 0, 10000);
   }
   {
     const ConfigNode s = root["baseline"];

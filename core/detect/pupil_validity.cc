@@ -63,6 +63,8 @@ PupilValidity CheckPupilValidity(const cv::Mat& gray8, const Ellipse& e,
     v.reason = "boundary_support";
   } else if (v.axis_ratio < p.min_axis_ratio) {
     v.reason = "axis_ratio";
+  } else if (2 * e.a < p.min_major_axis_px) {
+    v.reason = "size";
   } else if (v.size_change &&
              (*v.size_change > p.max_size_change || *v.size_change * p.max_size_change < 1)) {
     v.reason = "size_change";

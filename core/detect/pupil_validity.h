@@ -10,6 +10,8 @@
 //    sides); glints and lashes take a few samples.
 //  - axis ratio b/a: a pupil is a circle seen at most ~45 deg off axis (b/a >= ~0.7); a
 //    sliver between lids fits a flat ellipse.
+//  - size: the full major axis 2a must be at least `min_major_axis_px` (the smallest pupil the
+//    camera can image); lash clumps and lid creases of a closed eye are smaller.
 //  - size change: with a previous pupil, the major axis may change by at most the given factor
 //    from one frame to the next (pupil dynamics are slower than a frame).
 // Pixels are those of the image passed in (full-image pixels in the detector).
@@ -28,9 +30,10 @@ struct PupilValidityParams {
   int boundary_samples = 72;
   double edge_offset_px = 2.0;     // inside/outside sample distance from the boundary
   double min_edge_contrast = 4.0;  // grey levels, outside minus inside
-  double min_boundary_support = 0.45;
-  double min_axis_ratio = 0.55;  // b / a
-  double max_size_change = 1.5;  // major axis vs the previous one (and its inverse)
+  double min_boundary_support = 0.75;
+  double min_axis_ratio = 0.65;   // b / a
+  double max_size_change = 1.3;   // major axis vs the previous one (and its inverse)
+  double min_major_axis_px = 24;  // full axis 2a; 0 = no floor
 };
 
 struct PupilValidity {
@@ -38,7 +41,8 @@ struct PupilValidity {
   double axis_ratio = 0;              // b / a
   std::optional<double> size_change;  // 2a / previous major axis, when known
   bool valid = false;
-  std::string reason;  // empty when valid: "boundary_support", "axis_ratio" or "size_change"
+  std::string
+      reason;  // empty when valid: "boundary_support", "axis_ratio", "size" or "size_change"
 };
 
 /// Measures the checks for `ellipse` in `gray8` (CV_8UC1, same pixel frame). Samples outside

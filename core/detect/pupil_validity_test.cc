@@ -33,10 +33,12 @@ TEST(PupilValidity, LidOverThePupilLowersSupport) {
     img(cv::Rect(0, 0, img.cols, static_cast<int>(y))).setTo(150);
     const PupilValidity v = CheckPupilValidity(img, Ellipse{80, 60, 20, 20, 0}, std::nullopt, p);
     // Visible share of the boundary (polar angle below the lid line).
-    const double visible = y == 60.0 ? 0.5 : std::acos(0.5) / M_PI;
+    const double visible = y == 60.0 ? 0.5 : std::acos(0.5) / M_PI;  // both below 0.75
     EXPECT_NEAR(v.boundary_support, visible, 0.06) << y;
     EXPECT_EQ(v.valid, visible >= p.min_boundary_support) << y;
-    if (!v.valid) EXPECT_EQ(v.reason, "boundary_support");
+    if (!v.valid) {
+      EXPECT_EQ(v.reason, "boundary_support");
+    }
   }
 }
 
@@ -50,12 +52,21 @@ TEST(PupilValidity, FlatEllipseAndSizeJumpAreRefused) {
   EXPECT_EQ(flat.reason, "axis_ratio");
 
   const Ellipse e{80, 60, 20, 20, 0};
-  EXPECT_TRUE(CheckPupilValidity(Disc(), e, 40.0 * 1.4, p).valid);
+  EXPECT_TRUE(CheckPupilValidity(Disc(), e, 40.0 * 1.2, p).valid);
   const PupilValidity grew = CheckPupilValidity(Disc(), e, 40.0 / 1.6, p);
   EXPECT_FALSE(grew.valid);
   EXPECT_EQ(grew.reason, "size_change");
   EXPECT_NEAR(*grew.size_change, 1.6, 1e-12);
   EXPECT_FALSE(CheckPupilValidity(Disc(), e, 40.0 * 1.6, p).valid);
+
+  // Smaller than the smallest pupil the camera can image.
+  PupilValidityParams floor = p;
+  floor.min_major_axis_px = 41;
+  const PupilValidity small = CheckPupilValidity(Disc(), e, std::nullopt, floor);
+  EXPECT_FALSE(small.valid);
+  EXPECT_EQ(small.reason, "size");
+  floor.min_major_axis_px = 39;
+  EXPECT_TRUE(CheckPupilValidity(Disc(), e, std::nullopt, floor).valid);
 }
 
 TEST(PupilValidity, BrightInsideOrBadInputIsInvalid) {

@@ -64,6 +64,7 @@ double Percentile(std::vector<double> v, double p) {
   const size_t hi = std::min(lo + 1, v.size() - 1);
   if (std::isinf(v[lo]) || (pos > lo && std::isinf(v[hi])))
     return std::numeric_limits<double>::infinity();
+  if (pos == lo) return v[lo];  // also keeps 0 x inf out of the interpolation
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 

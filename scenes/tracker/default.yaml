@@ -50,7 +50,11 @@ starburst:                   # A.2.2 (section 3.4.2 step 3)
   prefer_first_candidate: false
   # Beyond the thesis (0 = off): of a ray's candidates keep the stronger one that has the pupil
   # on its inner side (level 2 sigma inside within this fraction of the edge's jump above the
-  # pupil level); the dark iris' limbus, the stronger step, has the iris inside.
+  # pupil level); the dark iris' limbus, the stronger step, has the iris inside. With the
+  # validity checks on it changes no failure count of the benchmark set (the limbus-mixed fits
+  # are refused and searched again), but it keeps a low-contrast synthetic eye (iris 15 grey
+  # levels above the pupil, core/detect/pupil_detector_test.cc ConfidenceFallsWithContrast)
+  # from a limbus fit that the validity checks then refuse.
   pupil_side_max_fraction: 0.25
   # Beyond the thesis: stretch the ROI's 1st..99th percentiles to 0..255 (gain <= max) before
   # the Gaussian and Canny, so the absolute Canny thresholds also work in dark images.
@@ -91,6 +95,10 @@ validity:
   min_boundary_support: 0.75 # share of the boundary points that must count (visible pupil edge)
   min_axis_ratio: 0.65       # b/a; a pupil seen <= ~50 deg off axis, not a sliver between lids
   max_size_change: 1.3       # major axis vs the previous frame's (tracking mode), either way
+  # Full major axis (2a) at least this: a 2.5 mm pupil (the dim-light floor) on the lowest
+  # magnification benchmark hardware (v1, >= 6 px semi-axis per mm of pupil diameter) is
+  # 30 px across. Lash clumps and lid creases of a closed eye give 12-28 px "pupils".
+  min_major_axis_px: 30
 
 baseline:                    # the initial threshold algorithm (3.4.1)
   # Fraction of ROI pixels set to black by the histogram threshold. The thesis gives no value
