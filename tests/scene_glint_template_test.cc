@@ -57,5 +57,28 @@ TEST(SceneGlintTemplate, LeftRigIsTheMirrorOfTheRight) {
   }
 }
 
+// The expected glint radius (convex-mirror image of the LED disc) against the renderer: the
+// truth radii of the benchmark set are ~2.1-2.3 px (v1), ~6.4-6.5 px (v2), ~2.3-2.6 px (v3).
+TEST(SceneGlintTemplate, ExpectedGlintRadiusMatchesTheRenderedGlints) {
+  const CorneaSphere cornea = LoadCorneaSphere(ConfigNode::LoadFile("scenes/tracker/default.yaml"));
+  const std::vector<std::pair<const char*, std::pair<double, double>>> expected = {
+      {"v1", {1.6, 2.9}}, {"v2", {5.0, 8.0}}, {"v3", {1.8, 3.2}}};
+  for (const auto& [hw, range] : expected) {
+    const sim::StereoScene scene =
+        sim::LoadStereoScene(std::string("scenes/hardware/") + hw + ".yaml");
+    const sim::EyeRig& rig = scene.Rig(sim::EyeSide::kRight);
+    for (const auto& led : rig.leds) {
+      const auto r = ExpectedGlintRadiusPx(rig.camera, rig.T_cam_from_head, led.position_head_mm,
+                                           led.radius_mm, cornea);
+      ASSERT_TRUE(r) << hw << " " << led.id;
+      EXPECT_GT(*r, range.first) << hw << " " << led.id;
+      EXPECT_LT(*r, range.second) << hw << " " << led.id;
+    }
+  }
+  // An LED inside the cornea has no glint.
+  EXPECT_FALSE(ExpectedGlintRadiusPx(CameraIntrinsics{}, Eigen::Isometry3d::Identity(),
+                                     cornea.center_head_mm, 1.0, cornea));
+}
+
 }  // namespace
 }  // namespace purkinje

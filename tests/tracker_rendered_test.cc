@@ -101,8 +101,9 @@ class TrackerRendered : public ::testing::TestWithParam<std::string> {};
 // bridge: their glints are ~3.6 px apart and merge into one blob, so v1 glints cannot be
 // identified at 640x480; v2's glints are mostly hidden by the lower lid (2 of 10 visible)
 // and then lie ~40 px below the pupil (the glint ROI follows the template offset), large
-// (~130 px2, above the 60 px2 area limit of Appendix A) and crossed by lashes, so only
-// fragments pass and their centroids are off by ~4 px.
+// (~130 px2, above the 60 px2 area limit of Appendix A; the limit now follows the scene's
+// expected glint size, which identifies 96.7 % of v2's visible glints on the benchmark set,
+// docs/detection_issue3.md) and crossed by lashes; the 2 visible here are still missed.
 TEST_P(TrackerRendered, BothEyes) {
   for (const sim::EyeSide side : {sim::EyeSide::kLeft, sim::EyeSide::kRight}) {
     const std::string what = GetParam() + " " + sim::ToString(side);

@@ -20,6 +20,10 @@ GlintParams LoadGlintParams(const ConfigNode& root) {
   p.threshold_max = clamp.Checked(c[1], p.threshold_min, 255);
   p.min_area_px2 = g["min_area_px2"].Checked(g.Get<double>("min_area_px2"), 0, 1e6);
   p.max_area_px2 = g["max_area_px2"].Checked(g.Get<double>("max_area_px2"), p.min_area_px2, 1e6);
+  if (g.Has("expected_area_factor")) {
+    p.expected_area_factor =
+        g["expected_area_factor"].Checked(g.Get<double>("expected_area_factor"), 0, 1000);
+  }
   if (g.Has("max_candidates")) {
     p.max_candidates =
         static_cast<int>(g["max_candidates"].Checked(g.Get<int>("max_candidates"), 2, 256));

@@ -17,6 +17,9 @@ struct GlintParams {
   double threshold_max = 250;
   double min_area_px2 = 0;  // Appendix A.3: 0 < area < 60 (text: 5..100)
   double max_area_px2 = 60;
+  // Beyond the thesis: with a template that knows the expected glint radius r (px), the upper
+  // area limit is max(max_area_px2, this x pi r^2); 0 = Appendix A's fixed limit only.
+  double expected_area_factor = 0;
   int max_candidates = 16;               // brightest candidates kept for the template search
   double sort_angle_deg = 45;            // eq 3.20, 3.23
   double sort_distance_fraction = 0.70;  // eq 3.19, 3.22, of the template distance

@@ -72,4 +72,17 @@ std::optional<GlintTemplate> ProjectGlintTemplate(const CameraIntrinsics& camera
   return t;
 }
 
+std::optional<double> ExpectedGlintRadiusPx(const CameraIntrinsics& camera,
+                                            const Eigen::Isometry3d& T_cam_from_head,
+                                            const Eigen::Vector3d& led_head_mm,
+                                            double led_radius_mm, const CorneaSphere& cornea) {
+  if (!(led_radius_mm > 0) || !(cornea.radius_mm > 0)) return std::nullopt;
+  const double d = (led_head_mm - cornea.center_head_mm).norm() - cornea.radius_mm;
+  const double z = (T_cam_from_head * cornea.center_head_mm).z();
+  if (!(d > 0) || !(z > 0)) return std::nullopt;
+  const double f = 0.5 * cornea.radius_mm;  // convex mirror focal length
+  const double image_radius_mm = led_radius_mm * f / (d + f);
+  return 0.5 * (camera.fx_px + camera.fy_px) * image_radius_mm / z;
+}
+
 }  // namespace purkinje

@@ -48,4 +48,14 @@ std::optional<GlintTemplate> ProjectGlintTemplate(const CameraIntrinsics& camera
                                                   const std::vector<Eigen::Vector3d>& leds_head_mm,
                                                   const CorneaSphere& cornea);
 
+/// Expected image radius (px) of the glint of an LED disc of radius `led_radius_mm` at
+/// `led_head_mm` on the cornea sphere in primary position: the cornea is a convex mirror of
+/// focal length r/2, so the LED's virtual image has radius led_radius * (r/2) / (d + r/2), d
+/// the LED's distance from the corneal surface, seen at the depth of the cornea centre.
+/// nullopt for a non-positive radius or an LED inside the cornea or behind the camera.
+std::optional<double> ExpectedGlintRadiusPx(const CameraIntrinsics& camera,
+                                            const Eigen::Isometry3d& T_cam_from_head,
+                                            const Eigen::Vector3d& led_head_mm,
+                                            double led_radius_mm, const CorneaSphere& cornea);
+
 }  // namespace purkinje

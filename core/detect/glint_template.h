@@ -40,10 +40,16 @@ class GlintTemplate {
   }
   void set_glints_minus_pupil_px(const Eigen::Vector2d& d) { glints_minus_pupil_ = d; }
 
+  /// Expected radius (px) of the largest glint, when known (a template projected from a scene
+  /// with LED sizes, ExpectedGlintRadiusPx); the glint area limit grows with it.
+  const std::optional<double>& expected_glint_radius_px() const { return glint_radius_px_; }
+  void set_expected_glint_radius_px(double r) { glint_radius_px_ = r; }
+
  private:
   std::vector<std::string> ids_;
   std::vector<Eigen::Vector2d> pos_;
   std::optional<Eigen::Vector2d> glints_minus_pupil_;
+  std::optional<double> glint_radius_px_;
 };
 
 /// Glints identified in one frame, one slot per template LED (template order).

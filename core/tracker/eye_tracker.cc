@@ -140,7 +140,16 @@ EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
     Eigen::Vector2d glint_center = r.pupil->center_px;
     if (template_ && template_->glints_minus_pupil_px())
       glint_center += *template_->glints_minus_pupil_px();
-    GlintCandidateResult cands = FindGlintCandidates(gray, glint_center, params_.glint);
+    // Beyond the thesis: Appendix A's area limit (60 px^2) suits the thesis camera's glints; a
+    // template that knows the expected glint radius raises it (v2: r ~ 6.5 px).
+    GlintParams glint_params = params_.glint;
+    if (template_ && template_->expected_glint_radius_px() &&
+        glint_params.expected_area_factor > 0) {
+      const double r = *template_->expected_glint_radius_px();
+      glint_params.max_area_px2 =
+          std::max(glint_params.max_area_px2, glint_params.expected_area_factor * M_PI * r * r);
+    }
+    GlintCandidateResult cands = FindGlintCandidates(gray, glint_center, glint_params);
     std::vector<Eigen::Vector2d> pts;
     for (const auto& c : cands.candidates) pts.push_back(c.px);
     r.glint_candidates = static_cast<int>(pts.size());

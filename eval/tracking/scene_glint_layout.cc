@@ -1,5 +1,6 @@
 #include "eval/tracking/scene_glint_layout.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "sim/scene/eye_rig_loader.h"
@@ -21,6 +22,14 @@ SceneGlintLayout LoadSceneGlintLayout(const std::string& scene_path, const std::
   }
   out.glint_template =
       ProjectGlintTemplate(rig.camera, rig.T_cam_from_head, out.led_ids, pos, cornea);
+  if (out.glint_template) {
+    double r_max = 0;
+    for (const auto& led : rig.leds)
+      if (const auto r = ExpectedGlintRadiusPx(rig.camera, rig.T_cam_from_head,
+                                               led.position_head_mm, led.radius_mm, cornea))
+        r_max = std::max(r_max, *r);
+    if (r_max > 0) out.glint_template->set_expected_glint_radius_px(r_max);
+  }
   return out;
 }
 

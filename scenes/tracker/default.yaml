@@ -116,6 +116,13 @@ glint:                       # A.3 (section 3.4.3)
   threshold_clamp: [150, 250]  # eq 3.17 (eq 3.11 says 200-250 for the Starburst mask)
   min_area_px2: 0            # A.3: 0 < area < 60 (the text says 5..100; Appendix A wins)
   max_area_px2: 60
+  # Beyond the thesis: with a glint template projected from the scene (which knows the LED
+  # sizes) the upper limit is max(max_area_px2, this x pi r^2), r the expected glint radius
+  # (core/detect/glint_projection.h). Appendix A's 60 px^2 is for the thesis camera; v2's glints
+  # (r ~ 6.5 px) threshold to blobs up to ~1.5 pi r^2 (measured: a fixed limit of 150 px^2
+  # identified 162 of 246 visible v2 glints, 200 px^2 238). Raising the fixed limit instead cost
+  # 20-24 eyelid-occlusion glints on v3 (lid highlights become candidates); v1/v3 keep 60 here.
+  expected_area_factor: 3
   sort_angle_deg: 45         # eq 3.20, 3.23
   sort_distance_fraction: 0.70  # eq 3.19, 3.22: of the template distance
   frame_match_px: 6          # step 2b: match to the previous frame within this distance
