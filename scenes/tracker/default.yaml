@@ -48,6 +48,14 @@ starburst:                   # A.2.2 (section 3.4.2 step 3)
   # with a dark iris the limbus step is the stronger (rendered v1 dark iris: 18.5 -> 0.04 px),
   # but on clean synthetic eyes a glint-mask rim is sometimes first (0.17 px). false = thesis.
   prefer_first_candidate: false
+  # Beyond the thesis (0 = off): of a ray's candidates keep the stronger one that has the pupil
+  # on its inner side (level 2 sigma inside within this fraction of the edge's jump above the
+  # pupil level); the dark iris' limbus, the stronger step, has the iris inside. With the
+  # validity checks on it changes no failure count of the benchmark set (the limbus-mixed fits
+  # are refused and searched again), but it keeps a low-contrast synthetic eye (iris 15 grey
+  # levels above the pupil, core/detect/pupil_detector_test.cc ConfidenceFallsWithContrast)
+  # from a limbus fit that the validity checks then refuse.
+  pupil_side_max_fraction: 0.25
   # Beyond the thesis: stretch the ROI's 1st..99th percentiles to 0..255 (gain <= max) before
   # the Gaussian and Canny, so the absolute Canny thresholds also work in dark images.
   normalize_contrast: true
@@ -75,6 +83,23 @@ ransac:                      # A.2.3, after Swirski et al. (eq 3.12-3.16)
   min_inlier_fraction: 0.25
   seed: 1
 
+# Beyond the thesis: checks on the RANSAC winner of the final detector before it is reported
+# as a pupil (core/detect/pupil_validity.h). A lid closing over the pupil leaves a dark sliver
+# whose arc, lid line and lashes still hold an ellipse; the thesis accepts it (blink false
+# detections). Thresholds measured on the default benchmark set (see PUPIL_NOTES.md).
+validity:
+  enabled: true
+  boundary_samples: 72       # points spread evenly in angle over the ellipse
+  edge_offset_px: 2.0        # sample this far inside and outside the boundary, along the normal
+  min_edge_contrast: 4.0     # grey levels: outside minus inside for a point to count as pupil edge
+  min_boundary_support: 0.75 # share of the boundary points that must count (visible pupil edge)
+  min_axis_ratio: 0.65       # b/a; a pupil seen <= ~50 deg off axis, not a sliver between lids
+  max_size_change: 1.3       # major axis vs the previous frame's (tracking mode), either way
+  # Full major axis (2a) at least this: a 2.5 mm pupil (the dim-light floor) on the lowest
+  # magnification benchmark hardware (v1, >= 6 px semi-axis per mm of pupil diameter) is
+  # 30 px across. Lash clumps and lid creases of a closed eye give 12-28 px "pupils".
+  min_major_axis_px: 30
+
 baseline:                    # the initial threshold algorithm (3.4.1)
   # Fraction of ROI pixels set to black by the histogram threshold. The thesis gives no value
   # (its point is that none works for every user and camera). 0.05 of the 120x80 ROI is smaller
@@ -93,6 +118,13 @@ glint:                       # A.3 (section 3.4.3)
                              # pixels (spectacle reflections), 256 = plain eq 3.17
   min_area_px2: 0            # A.3: 0 < area < 60 (the text says 5..100; Appendix A wins)
   max_area_px2: 60
+  # Beyond the thesis: with a glint template projected from the scene (which knows the LED
+  # sizes) the upper limit is max(max_area_px2, this x pi r^2), r the expected glint radius
+  # (core/detect/glint_projection.h). Appendix A's 60 px^2 is for the thesis camera; v2's glints
+  # (r ~ 6.5 px) threshold to blobs up to ~1.5 pi r^2 (measured: a fixed limit of 150 px^2
+  # identified 162 of 246 visible v2 glints, 200 px^2 238). Raising the fixed limit instead cost
+  # 20-24 eyelid-occlusion glints on v3 (lid highlights become candidates); v1/v3 keep 60 here.
+  expected_area_factor: 3
   sort_angle_deg: 45         # eq 3.20, 3.23
   sort_distance_fraction: 0.70  # eq 3.19, 3.22: of the template distance
   frame_match_px: 6          # step 2b: match to the previous frame within this distance
@@ -110,3 +142,7 @@ tracker:
   lost_frames_before_cascade: 5   # re-run the Haar cascade after this many lost frames
   cascade: haarcascade_eye.xml     # from opencv-data
   blink_min_confidence: 0.2
+  # Beyond the thesis: a tracking-mode frame without pupil is searched again at once (localiser
+  # + rough ROI) instead of only after lost_frames_before_cascade frames; a saccade or head slip
+  # that leaves the fine ROI then costs one detector call, not 5 frames.
+  search_on_track_loss: true
