@@ -73,7 +73,8 @@ TEST(DetectionMetrics, StrictP95CountsMissesAsInfinite) {
   std::vector<DetectionTruth> truth;
   std::vector<DetectionResult> det;
   for (int i = 0; i < 40; ++i) {
-    const std::string name = "f" + std::to_string(i);
+    std::string name = "f";  // (not "f" + to_string: GCC 12 -Wstringop-overflow false positive)
+    name += std::to_string(i);
     truth.push_back(Truth(name, 100));
     if (i < 39) det.push_back(Detect(name, 100 + 0.1 * i));
   }
