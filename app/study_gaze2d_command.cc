@@ -12,6 +12,7 @@
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -38,6 +39,7 @@ struct StudyGaze2dArgs {
   std::string save_frames_dir;
   int save_frames_per_session = 20;
   bool no_spectacles = false;
+  int threads = 0;
 };
 
 int RunStudyGaze2d(const StudyGaze2dArgs& a) {
@@ -55,14 +57,18 @@ int RunStudyGaze2d(const StudyGaze2dArgs& a) {
   }
   o.seed = a.seed;
   if (a.no_spectacles) o.spectacles = false;
+  if (a.threads != 0) o.threads = a.threads;
   o.save_frames_dir = a.save_frames_dir;
   o.save_frames_per_session = a.save_frames_per_session;
   if (o.participants < 1) throw std::invalid_argument("--participants must be at least 1");
   if (o.frame_stride < 1) throw std::invalid_argument("--frame-stride must be at least 1");
   fmt::print("2D gaze study: {} participants, seed {}, calibrations {}, every {}th frame -> {}\n",
              o.participants, o.seed, fmt::join(o.calibration_sizes, "/"), o.frame_stride, a.out);
-  const eval::Gaze2dStudyResult r =
-      eval::RunGaze2dStudy(o, [](const std::string& line) { fmt::print("  {}\n", line); });
+  std::fflush(stdout);
+  const eval::Gaze2dStudyResult r = eval::RunGaze2dStudy(o, [](const std::string& line) {
+    fmt::print("  {}\n", line);
+    std::fflush(stdout);  // progress reaches a log file as it happens
+  });
   const eval::Gaze2dReportFiles files = eval::WriteGaze2dReport(r, a.out, !a.no_plots);
   for (const std::string& w : files.warnings) spdlog::warn("{}", w);
   fmt::print("\n{}", eval::FormatGaze2dTable(r));
@@ -89,6 +95,8 @@ StudySubcommand AddGaze2dStudyCommand(CLI::App& c) {
   g->add_option("--gain-scale", a->gain_scale, "Scale the sensor gain (condition)");
   g->add_option("--study", a->study, "Study file (default scenes/study/gaze2d.yaml)");
   g->add_flag("--no-plots", a->no_plots, "Do not run gnuplot");
+  g->add_option("--threads", a->threads, "1: one thread; 2: the two eyes in parallel (default)")
+      ->check(CLI::Range(1, 2));
   g->add_flag("--no-spectacles", a->no_spectacles,
               "Condition: the same participants without their spectacles");
   g->add_option("--save-frames", a->save_frames_dir,

@@ -149,10 +149,11 @@ std::string FormatGaze2dTable(const Gaze2dStudyResult& r) {
       s += "\n";
     }
   s += fmt::format(
-      "{} eye frames in {:.1f} s: {:.2f} frames/s for render + track + map (render {:.1f} s, "
-      "track {:.1f} s, calibrate + map {:.1f} s); pupil in {:.1f} %, all glints in {:.1f} %\n",
-      r.timing.eye_frames, r.timing.total_s, r.timing.FramesPerSecond(), r.timing.render_s,
-      r.timing.track_s, r.timing.map_s,
+      "{} eye frames in {:.1f} s wall ({} thread{}): {:.2f} frames/s for render + track + map "
+      "(summed over threads: render {:.1f} s, track {:.1f} s, calibrate + map {:.1f} s); pupil "
+      "in {:.1f} %, all glints in {:.1f} %\n",
+      r.timing.eye_frames, r.timing.total_s, r.options.threads, r.options.threads > 1 ? "s" : "",
+      r.timing.FramesPerSecond(), r.timing.render_s, r.timing.track_s, r.timing.map_s,
       r.tracked_frames ? 100.0 * r.frames_with_pupil / r.tracked_frames : 0.0,
       r.tracked_frames ? 100.0 * r.frames_with_all_glints / r.tracked_frames : 0.0);
   return s;
@@ -404,11 +405,12 @@ Gaze2dReportFiles WriteGaze2dReport(const Gaze2dStudyResult& r, const std::strin
   h += "<p>Thesis range (reference.md): 26.6-49.3 px, 1.73-2.96 deg, the 9-point calibration "
        "best.</p>\n";
   h += fmt::format(
-      "<h2>Speed</h2><p>{} eye frames in {:.1f} s: <b>{:.2f} frames/s</b> for the whole loop "
-      "(render {:.1f} s, track {:.1f} s, calibrate + map {:.1f} s). Pupil found in {:.1f} % of "
-      "the frames, all glints identified in {:.1f} %.</p>\n",
-      r.timing.eye_frames, r.timing.total_s, r.timing.FramesPerSecond(), r.timing.render_s,
-      r.timing.track_s, r.timing.map_s,
+      "<h2>Speed</h2><p>{} eye frames in {:.1f} s wall on {} thread(s): <b>{:.2f} frames/s</b> "
+      "for the whole loop (summed over the threads: render {:.1f} s, track {:.1f} s, calibrate "
+      "+ map {:.1f} s). Pupil found in {:.1f} % of the frames, all glints identified in "
+      "{:.1f} %.</p>\n",
+      r.timing.eye_frames, r.timing.total_s, r.options.threads, r.timing.FramesPerSecond(),
+      r.timing.render_s, r.timing.track_s, r.timing.map_s,
       r.tracked_frames ? 100.0 * r.frames_with_pupil / r.tracked_frames : 0.0,
       r.tracked_frames ? 100.0 * r.frames_with_all_glints / r.tracked_frames : 0.0);
   bool any_refused = false;

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "core/detect/glint_projection.h"
 #include "core/detect/pupil_detector.h"
@@ -188,6 +189,7 @@ nlohmann::json Gaze2dStudyOptions::ToJson() const {
           {"test_settle_s", test_settle_s},
           {"test_tail_s", test_tail_s},
           {"pog_filter", pog_filter},
+          {"threads", threads},
           {"cornea_asphericity_forced_zero", true},
           {"mappings", mappings},
           {"files",
@@ -252,6 +254,21 @@ std::vector<AggregateCell> AggregateCells(const std::vector<SessionCell>& cells,
       }
   return out;
 }
+
+namespace {
+// A frame --save-frames writes once both eyes of the session are done.
+struct SavedFrame {
+  std::string name;
+  cv::Mat image;
+  nlohmann::json truth, tracked;
+};
+// One eye's rendered and tracked frames of one session.
+struct EyeRun {
+  std::vector<TrackedFrame> tracked;
+  std::vector<SavedFrame> saved;
+  double render_s = 0, track_s = 0;  // summed over frames (CPU-like: both threads count)
+};
+}  // namespace
 
 GuestrinSetup GuestrinSetupFromScene(const sim::StereoScene& scene, const sim::StereoViewer& viewer,
                                      EyeSide eye) {
@@ -390,12 +407,13 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
       const std::vector<sim::GazeFrame> frames =
           sim::SimulateGaze(viewer, participant, schedule, gopt, sim::MixSeed(session_seed, 1));
 
-      for (EyeSide eye : {EyeSide::kRight, EyeSide::kLeft}) {
+      // Each eye's frames are rendered and tracked independently (its own tracker, per-frame
+      // seeds), so the two eyes run on two threads with results identical to one thread.
+      const auto track_eye = [&](EyeSide eye) {
         const int e = static_cast<int>(eye);
         const sim::EyeSide side = SimSide(eye);
+        EyeRun run;
         EyeTracker tracker(tracker_params, *detector, templates[e], led_ids[e]);
-        std::vector<TrackedFrame> tracked;
-        int saved = 0;
         for (const sim::GazeFrame& gf : frames) {
           if (gf.index % options.frame_stride != 0) continue;
           const auto r0 = Clock::now();
@@ -406,28 +424,60 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
           const auto r1 = Clock::now();
           const EyeFrameResult tr = tracker.Process(cf.image);
           const auto r2 = Clock::now();
-          if (saved_truth && saved < options.save_frames_per_session) {
-            ++saved;
-            const std::string name = fmt::format("p{:02d}_c{:02d}_{}_{:06d}.png", pi, n_points,
-                                                 EyeSideName(eye), gf.index);
-            cv::imwrite(options.save_frames_dir + "/" + name, cf.image);
-            saved_truth->Write(sim::TruthRecord(name, gf.index, side, scene.Rig(side).camera,
-                                                frame_seed, cf.truth));
-            saved_tracked->Write(EyeFrameResultToJson(name, EyeSideName(eye), tr));
+          if (saved_truth && static_cast<int>(run.saved.size()) < options.save_frames_per_session) {
+            SavedFrame sf;
+            sf.name = fmt::format("p{:02d}_c{:02d}_{}_{:06d}.png", pi, n_points, EyeSideName(eye),
+                                  gf.index);
+            sf.image = cf.image;
+            sf.truth = sim::TruthRecord(sf.name, gf.index, side, scene.Rig(side).camera, frame_seed,
+                                        cf.truth);
+            sf.tracked = EyeFrameResultToJson(sf.name, EyeSideName(eye), tr);
+            run.saved.push_back(std::move(sf));
           }
-          result.timing.render_s += Seconds(r0, r1);
-          result.timing.track_s += Seconds(r1, r2);
-          ++result.timing.eye_frames;
+          run.render_s += Seconds(r0, r1);
+          run.track_s += Seconds(r1, r2);
           TrackedFrame t;
           t.frame_index = gf.index;
           t.features = FeaturesOf(tr, led_ids[e], gf.time_s);
           if (gf.gaze_px(side))
             t.true_gaze_px = Eigen::Vector2d(*gf.gaze_px(side) - kSimFromCorePx);
+          run.tracked.push_back(std::move(t));
+        }
+        return run;
+      };
+      EyeRun runs[2];
+      if (options.threads >= 2) {
+        std::thread left(
+            [&] { runs[static_cast<int>(EyeSide::kLeft)] = track_eye(EyeSide::kLeft); });
+        try {
+          runs[static_cast<int>(EyeSide::kRight)] = track_eye(EyeSide::kRight);
+        } catch (...) {
+          left.join();
+          throw;
+        }
+        left.join();
+      } else {
+        for (EyeSide eye : {EyeSide::kRight, EyeSide::kLeft})
+          runs[static_cast<int>(eye)] = track_eye(eye);
+      }
+
+      for (EyeSide eye : {EyeSide::kRight, EyeSide::kLeft}) {
+        const int e = static_cast<int>(eye);
+        EyeRun& run = runs[e];
+        for (const SavedFrame& sf : run.saved) {
+          cv::imwrite(options.save_frames_dir + "/" + sf.name, sf.image);
+          saved_truth->Write(sf.truth);
+          saved_tracked->Write(sf.tracked);
+        }
+        result.timing.render_s += run.render_s;
+        result.timing.track_s += run.track_s;
+        const std::vector<TrackedFrame>& tracked = run.tracked;
+        for (const TrackedFrame& t : tracked) {
+          ++result.timing.eye_frames;
           ++result.tracked_frames;
           result.frames_with_pupil += t.features.pupil_px.has_value();
           result.frames_with_all_glints +=
               t.features.VisibleGlintCount() == static_cast<int>(led_ids[e].size());
-          tracked.push_back(std::move(t));
         }
 
         // Calibration recordings: every frame shown during each calibration target.

@@ -66,6 +66,8 @@ struct Gaze2dStudyOptions {
   /// tracker saw; `purkinje eval detection --dataset` reads the same layout).
   std::string save_frames_dir;
   int save_frames_per_session = 20;
+  /// 2: the two eyes of a session are rendered and tracked on two threads (same results as 1).
+  int threads = 2;
   std::string study_file;  // scenes/study/gaze2d.yaml
   std::string console_file, population_file, scene_file, tracker_file, gaze2d_file, protocol_file;
   /// Paths of the source tree's default files and the study file's settings.
