@@ -3,7 +3,7 @@
 //
 //   purkinje study gaze2d --participants N --seed S --out DIR [--full] [--frame-stride K]
 //       [--mappings a,b] [--calibrations 5,9,16] [--head-slip-scale X] [--gain-scale X]
-//       [--no-spectacles]
+//       [--spectacles population|none] [--threads 1|2]
 //       [--study FILE] [--no-plots] [--save-frames DIR [--save-frames-per-session N]]
 //
 // Defaults come from scenes/study/gaze2d.yaml; --full selects its full_participants and
@@ -38,7 +38,7 @@ struct StudyGaze2dArgs {
   bool no_plots = false;
   std::string save_frames_dir;
   int save_frames_per_session = 20;
-  bool no_spectacles = false;
+  std::string spectacles;  // population | none; empty: the study file decides
   int threads = 0;
 };
 
@@ -56,7 +56,7 @@ int RunStudyGaze2d(const StudyGaze2dArgs& a) {
     o.sensor_gain_scale = a.gain_scale;
   }
   o.seed = a.seed;
-  if (a.no_spectacles) o.spectacles = false;
+  if (!a.spectacles.empty()) o.spectacles = a.spectacles == "population";
   if (a.threads != 0) o.threads = a.threads;
   o.save_frames_dir = a.save_frames_dir;
   o.save_frames_per_session = a.save_frames_per_session;
@@ -97,8 +97,10 @@ StudySubcommand AddGaze2dStudyCommand(CLI::App& c) {
   g->add_flag("--no-plots", a->no_plots, "Do not run gnuplot");
   g->add_option("--threads", a->threads, "1: one thread; 2: the two eyes in parallel (default)")
       ->check(CLI::Range(1, 2));
-  g->add_flag("--no-spectacles", a->no_spectacles,
-              "Condition: the same participants without their spectacles");
+  g->add_option("--spectacles", a->spectacles,
+                "Condition: 'population' (its spectacle wearers wear them) or 'none' (the same "
+                "participants without)")
+      ->check(CLI::IsMember({"population", "none"}));
   g->add_option("--save-frames", a->save_frames_dir,
                 "Write the first frames of each eye and session (PNG, truth.jsonl, tracked.jsonl)");
   g->add_option("--save-frames-per-session", a->save_frames_per_session,

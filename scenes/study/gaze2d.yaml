@@ -2,7 +2,7 @@
 # 4.2 / 4.4, tables 4.1 and 4.2. This file holds the default (fast) run; `--full` and the
 # command-line flags override participants and frame_stride.
 
-participants: 1               # default run (under 15 min on the loaded 2-core machine)
+participants: 3               # default run (the README's main job: minutes on 2 cores)
 full_participants: 10         # the thesis kept ten of its eleven users (4.4)
 frame_stride: 10              # render every 10th camera frame (10 Hz of the 100 Hz camera)
 full_frame_stride: 1          # --full: every camera frame
@@ -19,7 +19,12 @@ test:                         # thesis 4.2: the 9-point test, 3 s per target
 conditions:                   # simulator knobs the study can turn (see the report)
   head_slip_scale: 1.0        # x each participant's head slip sd (scenes/population)
   sensor_gain_scale: 1.0      # x the rig's sensor gain (more gain, more read-noise-free signal)
-  spectacles: population      # population (scenes/population: 80 % wear them) | none (taken off)
+  # population: the population's spectacle wearers (80 %, scenes/population) wear them; none:
+  # the same participants without. The default run takes them off: thesis 4.4 does not say
+  # whether its ten users wore glasses, and with the v3 geometry the LED reflections in a lens
+  # hide two of the three glints in most frames of most wearers, so their calibrations are
+  # refused (docs/gaze2d_study.md). `--spectacles population` is that condition.
+  spectacles: none
 
 # Thesis pipeline first; configured in scenes/tracker/gaze2d.yaml (mappings).
 mappings: [thesis_polynomial, ridge_cubic, guestrin]
