@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <limits>
 #include <stdexcept>
@@ -447,8 +448,16 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
       };
       EyeRun runs[2];
       if (options.threads >= 2) {
-        std::thread left(
-            [&] { runs[static_cast<int>(EyeSide::kLeft)] = track_eye(EyeSide::kLeft); });
+        // An exception must not escape the thread (std::terminate): it is carried over and
+        // rethrown here, after both eyes stopped.
+        std::exception_ptr left_error;
+        std::thread left([&] {
+          try {
+            runs[static_cast<int>(EyeSide::kLeft)] = track_eye(EyeSide::kLeft);
+          } catch (...) {
+            left_error = std::current_exception();
+          }
+        });
         try {
           runs[static_cast<int>(EyeSide::kRight)] = track_eye(EyeSide::kRight);
         } catch (...) {
@@ -456,6 +465,7 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
           throw;
         }
         left.join();
+        if (left_error) std::rethrow_exception(left_error);
       } else {
         for (EyeSide eye : {EyeSide::kRight, EyeSide::kLeft})
           runs[static_cast<int>(eye)] = track_eye(eye);
@@ -472,13 +482,17 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
         result.timing.render_s += run.render_s;
         result.timing.track_s += run.track_s;
         const std::vector<TrackedFrame>& tracked = run.tracked;
+        int with_pupil = 0, with_two_glints = 0;
         for (const TrackedFrame& t : tracked) {
           ++result.timing.eye_frames;
           ++result.tracked_frames;
           result.frames_with_pupil += t.features.pupil_px.has_value();
           result.frames_with_all_glints +=
               t.features.VisibleGlintCount() == static_cast<int>(led_ids[e].size());
+          with_pupil += t.features.pupil_px.has_value();
+          with_two_glints += t.features.pupil_px.has_value() && t.features.VisibleGlintCount() >= 2;
         }
+        const double n_tracked = std::max<size_t>(1, tracked.size());
 
         // Calibration recordings: every frame shown during each calibration target.
         std::vector<TargetRecording> recordings;
@@ -491,13 +505,6 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
               rec.frames.push_back(t.features);
           recordings.push_back(std::move(rec));
         }
-
-        int with_pupil = 0, with_two_glints = 0;
-        for (const TrackedFrame& t : tracked) {
-          with_pupil += t.features.pupil_px.has_value();
-          with_two_glints += t.features.pupil_px.has_value() && t.features.VisibleGlintCount() >= 2;
-        }
-        const double n_tracked = std::max<size_t>(1, tracked.size());
 
         for (const MappingSpec& spec : specs) {
           const auto m0 = Clock::now();
