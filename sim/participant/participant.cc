@@ -225,6 +225,15 @@ PopulationModel PopulationModel::FromConfig(const ConfigNode& root) {
   return m;
 }
 
+double MaxScleraRadiusMm(const EyeAnatomy& a) {
+  // Cornea sphere centred d in front of the rotation centre; the limbus circle (radius = iris
+  // radius r) lies on it at z = d + sqrt(Rc^2 - r^2); a sclera sphere through that circle has
+  // radius sqrt(r^2 + z^2).
+  const double r = a.iris_radius_mm, rc = a.cornea_radius_mm;
+  const double z = a.cornea_center_to_rotation_mm + std::sqrt(std::max(0.0, rc * rc - r * r));
+  return std::sqrt(r * r + z * z);
+}
+
 Participant PopulationModel::Sample(uint64_t seed, int index) const {
   const uint64_t participant_seed = MixSeed(seed, static_cast<uint64_t>(index));
   SeededRandom rng(participant_seed);
@@ -268,6 +277,10 @@ Participant PopulationModel::Sample(uint64_t seed, int index) const {
     EyeAnatomy& eye = *eyes[e];
     eye = base;
     eye.cornea_radius_mm = cornea_radius_mm_.PerEye(cornea_r, rng);
+    // The draws above are independent, but an eye is not: the sclera must meet the cornea at the
+    // limbus (about the iris radius). A sclera sphere (about the rotation centre) larger than
+    // MaxScleraRadiusMm would cover the corneal periphery, the iris edge and the glints there.
+    eye.eyeball_radius_mm = std::min(eye.eyeball_radius_mm, MaxScleraRadiusMm(eye));
     eye.kappa_horizontal_deg = kappa_h_deg_.PerEye(kappa_h, rng);
     eye.kappa_vertical_deg = kappa_v_deg_.PerEye(kappa_v, rng);
     eye.iris_albedo = iris_albedo_.PerEye(iris_albedo, rng);

@@ -135,6 +135,11 @@ struct ParamDistribution {
   double PerEye(double value, SeededRandom& rng) const;
 };
 
+/// Largest sclera (eyeball) radius, mm, for which the sclera sphere about the rotation centre
+/// meets the anterior cornea sphere no further out than the limbus (the iris radius): a larger
+/// sclera would hide the corneal periphery. PopulationModel::Sample caps each eye at it.
+double MaxScleraRadiusMm(const EyeAnatomy& anatomy);
+
 class PopulationModel {
  public:
   /// Reads a population file; throws ConfigError naming file, line and field.

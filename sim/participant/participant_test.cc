@@ -11,7 +11,11 @@ namespace purkinje::sim {
 namespace {
 
 std::string DefaultPopulationPath() {
-  return std::string(PURKINJE_SOURCE_DIR) + "/" + kDefaultPopulationFile;
+  // Appended step by step: GCC 12 warns (-Warray-bounds, a false positive) on the one-liner.
+  std::string path = PURKINJE_SOURCE_DIR;
+  path += "/";
+  path += kDefaultPopulationFile;
+  return path;
 }
 
 std::string ReadText(const std::string& path) {
@@ -91,6 +95,28 @@ TEST(PopulationModel, DistributionsMatchTheFile) {
   EXPECT_NEAR(power_sum / power_count, -2.0, 0.2);
   EXPECT_NEAR(latency_sum / n, 0.20, 0.005);
   EXPECT_NEAR(blink_sum / n, 15.0, 0.3);
+}
+
+// Independent draws of eyeball radius, cornea radius and cornea distance once gave participant
+// 1 of seed 1 a sclera 1.1 mm beyond the limbus: it hid the iris edge and every glint. Every
+// sampled eye now has its sclera meeting the cornea at or inside the limbus, and the corneal apex
+// in front of the sclera.
+TEST(PopulationModel, ScleraNeverCoversTheCornea) {
+  const PopulationModel pop = PopulationModel::LoadFile(DefaultPopulationPath());
+  int capped = 0;
+  for (const Participant& p : pop.SampleMany(1, 500))
+    for (const EyeAnatomy* a : {&p.left_eye, &p.right_eye}) {
+      EXPECT_LE(a->eyeball_radius_mm, MaxScleraRadiusMm(*a) + 1e-12);
+      EXPECT_GT(a->cornea_center_to_rotation_mm + a->cornea_radius_mm, a->eyeball_radius_mm);
+      capped += a->eyeball_radius_mm == MaxScleraRadiusMm(*a);
+    }
+  EXPECT_GT(capped, 0);  // the cap is active for part of the population
+  // The nominal eye (d 5.0, Rc 7.8, iris 5.9 mm) allows an 11.7 mm sclera.
+  EyeAnatomy nominal;
+  nominal.cornea_center_to_rotation_mm = 5.0;
+  nominal.cornea_radius_mm = 7.8;
+  nominal.iris_radius_mm = 5.9;
+  EXPECT_NEAR(MaxScleraRadiusMm(nominal), 11.70, 0.01);
 }
 
 TEST(PopulationModel, SpectacleFractionIsAParameter) {
