@@ -140,6 +140,10 @@ void Gaze2dStudyOptions::ReadStudyFile(const std::string& path, const std::strin
   calibration_sizes.clear();
   for (double n : root["calibration_sizes"].AsNumbers())
     calibration_sizes.push_back(static_cast<int>(root["calibration_sizes"].Checked(n, 1, 100)));
+  if (root.Has("min_samples_per_target_floor")) {
+    min_samples_per_target_floor = static_cast<int>(root["min_samples_per_target_floor"].Checked(
+        root.Get<int>("min_samples_per_target_floor"), 1, 1000));
+  }
   const ConfigNode test = root["test"];
   test_settle_s = test["settle_s"].Checked(test.Get<double>("settle_s"), 0.0, 10.0);
   test_tail_s = test["tail_s"].Checked(test.Get<double>("tail_s"), 0.0, 10.0);
@@ -191,6 +195,7 @@ nlohmann::json Gaze2dStudyOptions::ToJson() const {
           {"test_tail_s", test_tail_s},
           {"pog_filter", pog_filter},
           {"threads", threads},
+          {"min_samples_per_target_floor", min_samples_per_target_floor},
           {"cornea_asphericity_forced_zero", true},
           {"mappings", mappings},
           {"files",
@@ -318,12 +323,20 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
   const std::unique_ptr<PupilDetector> detector =
       MakePupilDetector("final", LoadPupilParams(tracker_root));
   const Gaze2dTrackerConfig gaze_config = Gaze2dTrackerConfig::LoadFile(options.gaze2d_file);
-  const CalibrationOptions& calib_options = gaze_config.calibration;
   PogFilterOptions pog = gaze_config.pog_filter;
   // The filter window is given in camera frames (n = 10 at 100 Hz); at a reduced study frame
   // rate it keeps its duration.
   pog.window = std::max(
       1, static_cast<int>(std::lround(static_cast<double>(pog.window) / options.frame_stride)));
+  // Likewise the calibration's minimum number of kept samples per target (10 at 100 Hz: 0.1 s
+  // of fixation), down to the study file's floor: at every 10th frame the selection window
+  // holds 16 frames, and requiring 10 of them would refuse participants whose latency or a
+  // blink costs a few frames, which at the camera's rate would be accepted.
+  CalibrationOptions calib_options = gaze_config.calibration;
+  calib_options.min_samples_per_target = std::max(
+      std::min(options.min_samples_per_target_floor, calib_options.min_samples_per_target),
+      static_cast<int>(std::lround(static_cast<double>(calib_options.min_samples_per_target) /
+                                   options.frame_stride)));
 
   // Mappings by name, configured by gaze2d.yaml (mappings); the Guestrin model gets each
   // eye's camera, LEDs and screen pose from the scene and the console.

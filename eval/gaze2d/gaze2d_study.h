@@ -52,8 +52,11 @@ struct Gaze2dStudyOptions {
   int full_participants = 10;  // what --full selects (study file)
   int full_frame_stride = 1;
   int render_samples_per_pixel = 1;  // ray-tracer anti-aliasing
-  double head_slip_scale = 1.0;      // scales each participant's head slip sd (a condition)
-  double sensor_gain_scale = 1.0;    // multiplies the rig's gain (noise condition)
+  /// The calibration's min_samples_per_target (scenes/tracker/gaze2d.yaml, for the camera's
+  /// rate) is divided by frame_stride, but not below this.
+  int min_samples_per_target_floor = 3;
+  double head_slip_scale = 1.0;    // scales each participant's head slip sd (a condition)
+  double sensor_gain_scale = 1.0;  // multiplies the rig's gain (noise condition)
   /// Spectacles condition: true keeps the population's spectacles (scenes/population), false
   /// takes them off every participant, who is otherwise the same person (paired comparison).
   bool spectacles = true;

@@ -7,6 +7,9 @@ full_participants: 10         # the thesis kept ten of its eleven users (4.4)
 frame_stride: 10              # render every 10th camera frame (10 Hz of the 100 Hz camera)
 full_frame_stride: 1          # --full: every camera frame
 render_samples_per_pixel: 1   # ray-tracer anti-aliasing (edges); 1 keeps the study fast
+# The calibration's min_samples_per_target (scenes/tracker/gaze2d.yaml: 10 at 100 Hz, 0.1 s)
+# is divided by frame_stride like the POG filter window, but a target keeps at least this many.
+min_samples_per_target_floor: 3
 calibration_sizes: [5, 9, 16] # thesis 3.5
 
 test:                         # thesis 4.2: the 9-point test, 3 s per target
