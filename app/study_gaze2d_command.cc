@@ -3,7 +3,7 @@
 //
 //   purkinje study gaze2d --participants N --seed S --out DIR [--full] [--frame-stride K]
 //       [--mappings a,b] [--calibrations 5,9,16] [--head-slip-scale X] [--gain-scale X]
-//       [--spectacles population|none] [--threads 1|2]
+//       [--spectacles population|none] [--cornea population|sphere] [--threads 1|2]
 //       [--study FILE] [--no-plots] [--save-frames DIR [--save-frames-per-session N]]
 //
 // Defaults come from scenes/study/gaze2d.yaml; --full selects its full_participants and
@@ -39,6 +39,7 @@ struct StudyGaze2dArgs {
   std::string save_frames_dir;
   int save_frames_per_session = 20;
   std::string spectacles;  // population | none; empty: the study file decides
+  std::string cornea;      // population | sphere; empty: the study file decides
   int threads = 0;
 };
 
@@ -57,6 +58,7 @@ int RunStudyGaze2d(const StudyGaze2dArgs& a) {
   }
   o.seed = a.seed;
   if (!a.spectacles.empty()) o.spectacles = a.spectacles == "population";
+  if (!a.cornea.empty()) o.population_cornea = a.cornea == "population";
   if (a.threads != 0) o.threads = a.threads;
   o.save_frames_dir = a.save_frames_dir;
   o.save_frames_per_session = a.save_frames_per_session;
@@ -101,6 +103,10 @@ StudySubcommand AddGaze2dStudyCommand(CLI::App& c) {
                 "Condition: 'population' (its spectacle wearers wear them) or 'none' (the same "
                 "participants without)")
       ->check(CLI::IsMember({"population", "none"}));
+  g->add_option("--cornea", a->cornea,
+                "Condition: 'population' (each participant's aspheric cornea, conic constant Q) "
+                "or 'sphere' (the same participants with Q = 0)")
+      ->check(CLI::IsMember({"population", "sphere"}));
   g->add_option("--save-frames", a->save_frames_dir,
                 "Write the first frames of each eye and session (PNG, truth.jsonl, tracked.jsonl)");
   g->add_option("--save-frames-per-session", a->save_frames_per_session,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerates the committed contact sheets in reports/contact_sheets/ with `purkinje render`:
 # one per hardware version (v1, v2, v3) and one per hard case (glasses, half-closed lid,
-# extreme gaze, blink), each as NAME.png and NAME_truth.png (truth drawn over the frames).
+# extreme gaze, blink, aspheric cornea), each as NAME.png and NAME_truth.png (truth drawn over the frames).
 # Deterministic: same build, same sheets. Needs a built tree (scripts/build.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,4 +40,7 @@ render blink "v3, built-in trajectory through its blink (t = 1.19-1.41 s, every 
   --scene scenes/hardware/v3.yaml --frames 12 --eye right --start-s 1.19 --frame-step-s 0.02
 render mascara "v3, mascara and dense lashes (dark distractors)" \
   --scene scenes/hardware/v3.yaml --subject scenes/subjects/mascara.yaml --frames 4 --eye both "${gazes[@]}"
+render conic_cornea "v3, aspheric cornea (flat_cornea: conic Q = -0.26, R = 8.2 mm), typical and extreme gaze" \
+  --scene scenes/hardware/v3.yaml --subject scenes/subjects/flat_cornea.yaml --frames 8 --eye right \
+  "${gazes[@]}" --gaze-deg 30,0 --gaze-deg -30,0 --gaze-deg 25,20 --gaze-deg -25,-20
 echo "[make_contact_sheets] wrote $(ls "$dest" | wc -l) files to $dest/"

@@ -160,6 +160,13 @@ void Gaze2dStudyOptions::ReadStudyFile(const std::string& path, const std::strin
       throw ConfigError(sp.Where() + ": conditions.spectacles must be 'population' or 'none'");
     spectacles = v == "population";
   }
+  if (conditions.Has("cornea")) {
+    const ConfigNode c = conditions["cornea"];
+    const std::string v = c.As<std::string>();
+    if (v != "population" && v != "sphere")
+      throw ConfigError(c.Where() + ": conditions.cornea must be 'population' or 'sphere'");
+    population_cornea = v == "population";
+  }
   mappings.clear();
   const ConfigNode m = root["mappings"];
   for (size_t i = 0; i < m.Size(); ++i) mappings.push_back(m.At(i).As<std::string>());
@@ -196,7 +203,7 @@ nlohmann::json Gaze2dStudyOptions::ToJson() const {
           {"pog_filter", pog_filter},
           {"threads", threads},
           {"min_samples_per_target_floor", min_samples_per_target_floor},
-          {"cornea_asphericity_forced_zero", true},
+          {"cornea", population_cornea ? "population" : "sphere"},
           {"mappings", mappings},
           {"files",
            {{"study", study_file},
@@ -400,11 +407,12 @@ Gaze2dStudyResult RunGaze2dStudy(const Gaze2dStudyOptions& options,
       participant.left_eye.spectacles.reset();
       participant.right_eye.spectacles.reset();
     }
-    // The population samples an aspheric cornea (Q), but the eye renderer implements only a
-    // spherical one (it throws otherwise): render every participant with Q = 0. Recorded in
-    // the report's settings (cornea_asphericity_forced_zero).
-    participant.left_eye.cornea_asphericity_q = 0;
-    participant.right_eye.cornea_asphericity_q = 0;
+    if (!options.population_cornea) {
+      // The `sphere` condition: the same participant with a spherical cornea of the same apical
+      // radius (MaxScleraRadiusMm already keeps the sclera clear of either cornea).
+      participant.left_eye.cornea_asphericity_q = 0;
+      participant.right_eye.cornea_asphericity_q = 0;
+    }
     for (int n_points : options.calibration_sizes) {
       const auto t0 = Clock::now();
       const uint64_t session_seed =

@@ -60,6 +60,11 @@ struct Gaze2dStudyOptions {
   /// Spectacles condition: true keeps the population's spectacles (scenes/population), false
   /// takes them off every participant, who is otherwise the same person (paired comparison).
   bool spectacles = true;
+  /// Cornea condition: true renders each participant's sampled conic constant Q
+  /// (scenes/population: Navarro's N(-0.26, 0.15)); false renders the same participants with
+  /// a spherical cornea of the same apical radius (Q = 0), the model the Guestrin & Eizenman
+  /// mapping assumes (study file `conditions.cornea: population|sphere`).
+  bool population_cornea = false;
   double test_settle_s = 0.8;         // test window start after target onset
   double test_tail_s = 0.1;           // test window end before target offset
   bool pog_filter = true;             // eq 3.28 on the test estimates

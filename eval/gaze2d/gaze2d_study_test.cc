@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/gaze2d/guestrin_eye_model.h"
 #include "eval/gaze2d/gaze2d_report.h"
@@ -112,6 +113,42 @@ TEST(Gaze2dStudy, BadStudyFileNamesTheField) {
     FAIL() << "expected a ConfigError";
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("frame_stride"), std::string::npos) << e.what();
+  }
+}
+
+// The cornea condition is a study-file key: 'sphere' (the default run) or 'population'; any
+// other value is refused naming the key and line.
+TEST(Gaze2dStudy, CorneaConditionComesFromTheStudyFile) {
+  const Gaze2dStudyOptions d = Gaze2dStudyOptions::Defaults();
+  EXPECT_FALSE(d.population_cornea);
+  EXPECT_EQ(d.ToJson()["cornea"], "sphere");
+  std::ifstream in(d.study_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string original = text.str();
+  const std::string key = "cornea: sphere";
+  const size_t at = original.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "purkinje_cornea_study.yaml").string();
+  auto read_with = [&](const std::string& value) {
+    std::string t = original;
+    t.replace(at, key.size(), "cornea: " + value);
+    std::ofstream(path) << t;
+    Gaze2dStudyOptions o;
+    o.ReadStudyFile(path, PURKINJE_SOURCE_DIR);
+    return o;
+  };
+  EXPECT_TRUE(read_with("population").population_cornea);
+  EXPECT_EQ(read_with("population").ToJson()["cornea"], "population");
+  EXPECT_FALSE(read_with("sphere").population_cornea);
+  try {
+    read_with("ellipsoid");
+    FAIL() << "expected a ConfigError";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("conditions.cornea"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("purkinje_cornea_study.yaml:"), std::string::npos)
+        << e.what();
   }
 }
 

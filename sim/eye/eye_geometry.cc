@@ -113,12 +113,29 @@ EyePose ComputeEyePose(const EyeRig& rig, const EyeAnatomy& a, EyeSide side,
   p.pupil_radius_mm = 0.5 * state.pupil_diameter_mm;
   p.pupil_center_mm =
       p.iris_center_mm + a.pupil_shift_mm_per_mm * state.pupil_diameter_mm * p.nasal_cam;
-  // Limbus: |x| = Re and |x - D z| = Rc  =>  z = (Re^2 - Rc^2 + D^2) / (2 D).
-  const double Re = a.eyeball_radius_mm, Rc = a.cornea_radius_mm;
-  p.limbus_axial_mm = (Re * Re - Rc * Rc + D * D) / (2 * D);
-  const double r2 = Re * Re - p.limbus_axial_mm * p.limbus_axial_mm;
-  if (r2 <= 0) throw std::invalid_argument("EyeAnatomy: cornea and eyeball spheres do not meet");
-  p.limbus_radius_mm = std::sqrt(r2);
+  const double Re = a.eyeball_radius_mm, Rc = a.cornea_radius_mm, Q = a.cornea_asphericity_q;
+  p.cornea_asphericity_q = Q;
+  double limbus_depth_mm = 0;  // behind the apex, which is D + Rc from the rotation centre
+  if (Q == 0) {
+    // Limbus: |x| = Re and |x - D z| = Rc  =>  z = (Re^2 - Rc^2 + D^2) / (2 D).
+    p.limbus_axial_mm = (Re * Re - Rc * Rc + D * D) / (2 * D);
+    const double r2 = Re * Re - p.limbus_axial_mm * p.limbus_axial_mm;
+    if (r2 <= 0) throw std::invalid_argument("EyeAnatomy: cornea and eyeball spheres do not meet");
+    p.limbus_radius_mm = std::sqrt(r2);
+    limbus_depth_mm = D + Rc - p.limbus_axial_mm;
+  } else {
+    if (!(Q > -5 && Q < 5))
+      throw std::invalid_argument("EyeAnatomy: cornea_asphericity_q must lie in (-5, 5)");
+    const auto z = ConicLimbusDepth(Rc, Q, D, Re);
+    if (!z)
+      throw std::invalid_argument(
+          "EyeAnatomy: the conic cornea (cornea_asphericity_q) does not meet the eyeball sphere "
+          "on its front half");
+    limbus_depth_mm = *z;
+    p.limbus_axial_mm = D + Rc - *z;
+    p.limbus_radius_mm = std::sqrt(2 * Rc * *z - (1 + Q) * *z * *z);
+  }
+  p.cornea = CorneaSurface(p.cornea_center_mm, p.optical_axis, Rc, Q, limbus_depth_mm);
   if (D + K >= p.limbus_axial_mm + Rc)
     throw std::invalid_argument("EyeAnatomy: iris plane lies in front of the corneal apex");
   return p;

@@ -9,6 +9,8 @@
 //  - the rotation from primary position obeys Listing's law: its axis lies in the head xy plane
 //    (Listing's plane), so the eye has no torsion about the line of sight in primary position;
 //  - cornea centre of curvature: D mm in front of the rotation centre along the optical axis;
+//    the anterior cornea is a conicoid with apical radius R and conic constant Q whose apical
+//    centre of curvature is that centre (cornea_surface.h); Q = 0 is the sphere;
 //  - pupil centre: K mm in front of the cornea centre along the optical axis (K is the distance
 //    pupil centre to cornea centre; the pupil lies between the centre of curvature and the
 //    apex, 3.6 mm behind the apex for R = 7.8, K = 4.2), shifted nasally in the iris plane by
@@ -18,6 +20,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "sim/eye/cornea_surface.h"
 #include "sim/eye/eye_types.h"
 
 namespace purkinje::sim {
@@ -35,10 +38,14 @@ struct EyePose {
   Eigen::Vector3d pupil_center_mm = Eigen::Vector3d::Zero();  // with the nasal shift
   Eigen::Vector3d nasal_cam = Eigen::Vector3d::UnitX();       // eye-frame nasal direction in cam
   double pupil_radius_mm = 2.0;
-  double cornea_radius_mm = 7.8;
+  double cornea_radius_mm = 7.8;  // apical radius of curvature
+  double cornea_asphericity_q = 0;
   double eyeball_radius_mm = 12.0;
+  /// The anterior corneal surface (apical centre cornea_center_mm, radius cornea_radius_mm).
+  CorneaSurface cornea;
   /// Distance along the optical axis from the rotation centre to the limbus plane, where the
-  /// cornea sphere meets the sclera sphere; limbus_radius_mm is the radius of that circle.
+  /// cornea (sphere or conicoid) meets the sclera sphere; limbus_radius_mm is the radius of
+  /// that circle.
   double limbus_axial_mm = 0;
   double limbus_radius_mm = 0;
 };
@@ -54,7 +61,8 @@ Eigen::Vector3d VisualAxisEye(const EyeAnatomy& anatomy, EyeSide side);
 Eigen::Matrix3d ListingRotation(const Eigen::Vector3d& v_eye, const Eigen::Vector3d& target_head);
 
 /// Eye pose in the camera frame. Throws std::invalid_argument on unusable anatomy (cornea not
-/// protruding from the eyeball, non-positive radii, pupil larger than the iris).
+/// protruding from the eyeball, non-positive radii, pupil larger than the iris, a conic cornea
+/// that does not meet the sclera sphere on its front half).
 EyePose ComputeEyePose(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
                        const EyeState& state);
 

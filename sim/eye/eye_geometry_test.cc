@@ -74,6 +74,37 @@ TEST(EyeGeometry, PoseDistancesFollowTheModel) {
             1e-12);
 }
 
+TEST(EyeGeometry, ConicCorneaLimbusLiesOnTheConicoidAndTheSclera) {
+  const EyeRig rig = testing::V3Rig();
+  EyeState st;
+  st.gaze_yaw_deg = -8;
+  st.gaze_pitch_deg = 6;
+  for (double q : {-0.7, -0.26, 0.2}) {
+    EyeAnatomy a = testing::TypicalAnatomy();
+    a.cornea_asphericity_q = q;
+    const EyePose p = ComputeEyePose(rig, a, EyeSide::kLeft, st);
+    const CorneaSurface& c = p.cornea;
+    EXPECT_DOUBLE_EQ(c.q(), q);
+    EXPECT_LT((c.center_mm() - p.cornea_center_mm).norm(), 1e-12);
+    EXPECT_LT((c.apex_mm() - (p.cornea_center_mm + a.cornea_radius_mm * p.optical_axis)).norm(),
+              1e-12);
+    // A point of the limbus circle: on the sclera sphere and on the conicoid, at the cap's edge.
+    const Eigen::Vector3d limbus = p.rotation_center_mm + p.limbus_axial_mm * p.optical_axis +
+                                   p.limbus_radius_mm * c.basis_x();
+    EXPECT_NEAR((limbus - p.rotation_center_mm).norm(), a.eyeball_radius_mm, 1e-9) << q;
+    EXPECT_NEAR(c.Implicit(limbus), 0, 1e-9) << q;
+    EXPECT_NEAR(c.Depth(limbus), c.limbus_depth_mm(), 1e-9) << q;
+  }
+  // Prolate (Q < 0) corneas are flatter towards the periphery: the limbus lies further out.
+  EyeAnatomy sphere = testing::TypicalAnatomy(), prolate = sphere;
+  prolate.cornea_asphericity_q = -0.26;
+  EXPECT_GT(ComputeEyePose(rig, prolate, EyeSide::kLeft, st).limbus_radius_mm,
+            ComputeEyePose(rig, sphere, EyeSide::kLeft, st).limbus_radius_mm);
+  // A conicoid flaring so much that it never enters the sclera is refused.
+  prolate.cornea_asphericity_q = -1.5;
+  EXPECT_THROW(ComputeEyePose(rig, prolate, EyeSide::kLeft, st), std::invalid_argument);
+}
+
 TEST(EyeGeometry, RejectsBadAnatomy) {
   EyeRig rig = testing::V3Rig();
   EyeAnatomy a;

@@ -4,8 +4,7 @@
 #include <cmath>
 #include <functional>
 
-#include "sim/eye/corneal_reflection.h"
-#include "sim/eye/corneal_refraction.h"
+#include "sim/eye/cornea_surface.h"
 #include "sim/eye/ray_optics.h"
 
 namespace purkinje::sim {
@@ -88,11 +87,10 @@ std::optional<GlintTruth> FourthPurkinje(const EyeScene& s, const CameraIntrinsi
   Residual f = [&](const Eigen::Vector2d& uv) -> std::optional<Eigen::Vector2d> {
     const auto ray = CameraRay(s, cam, uv);
     if (!ray) return std::nullopt;
-    const auto tc =
-        IntersectSphere(ray->origin, ray->direction, e.cornea_center_mm, e.cornea_radius_mm);
+    const auto tc = e.cornea.Intersect(ray->origin, ray->direction);
     if (!tc) return std::nullopt;
     const Eigen::Vector3d p = ray->origin + *tc * ray->direction;
-    const Eigen::Vector3d n = (p - e.cornea_center_mm).normalized();
+    const Eigen::Vector3d n = e.cornea.Normal(p);
     const auto d1 = Refract(ray->direction.normalized(), n, 1.0, s.n_cornea);
     if (!d1) return std::nullopt;
     const auto roots = IntersectSphereBoth(p, *d1, cl, lens_radius_mm);
@@ -100,10 +98,10 @@ std::optional<GlintTruth> FourthPurkinje(const EyeScene& s, const CameraIntrinsi
     const Eigen::Vector3d q = p + roots->second * *d1;
     if ((q - cl).dot(e.optical_axis) >= 0) return std::nullopt;
     const Eigen::Vector3d d2 = Reflect(*d1, (q - cl).normalized());
-    const auto tout = IntersectSphereBoth(q, d2, e.cornea_center_mm, e.cornea_radius_mm);
-    if (!tout || tout->second <= 0) return std::nullopt;
-    const Eigen::Vector3d p2 = q + tout->second * d2;
-    const auto d3 = Refract(d2, (p2 - e.cornea_center_mm).normalized(), s.n_cornea, 1.0);
+    const auto tout = e.cornea.IntersectExit(q, d2, 0.0);
+    if (!tout) return std::nullopt;
+    const Eigen::Vector3d p2 = q + *tout * d2;
+    const auto d3 = Refract(d2, e.cornea.Normal(p2), s.n_cornea, 1.0);
     if (!d3) return std::nullopt;
     const LensPassage out = PassLensOutward(s, p2, *d3);
     if (!out.valid) return std::nullopt;
@@ -116,11 +114,11 @@ std::optional<GlintTruth> FourthPurkinje(const EyeScene& s, const CameraIntrinsi
   if (!uv) return std::nullopt;
   // The path must pass the pupil both ways to be seen.
   const auto ray = CameraRay(s, cam, *uv);
-  const auto tc =
-      IntersectSphere(ray->origin, ray->direction, e.cornea_center_mm, e.cornea_radius_mm);
+  if (!ray) return std::nullopt;
+  const auto tc = e.cornea.Intersect(ray->origin, ray->direction);
+  if (!tc) return std::nullopt;
   const Eigen::Vector3d p = ray->origin + *tc * ray->direction;
-  const auto d1 =
-      Refract(ray->direction.normalized(), (p - e.cornea_center_mm).normalized(), 1.0, s.n_cornea);
+  const auto d1 = Refract(ray->direction.normalized(), e.cornea.Normal(p), 1.0, s.n_cornea);
   GlintTruth g;
   g.led = led.id + "@P4";
   g.px = *uv;
@@ -139,8 +137,7 @@ std::optional<Eigen::Vector2d> ImageOfIntraocularPoint(const EyeScene& s,
                                                        const CameraIntrinsics& cam,
                                                        const Eigen::Vector3d& Q) {
   const EyePose& e = s.pose;
-  const auto rp = SolveSphereRefraction(e.cornea_center_mm, e.cornea_radius_mm, 1.0, s.n_cornea,
-                                        Eigen::Vector3d::Zero(), Q);
+  const auto rp = SolveCorneaRefraction(e.cornea, 1.0, s.n_cornea, Eigen::Vector3d::Zero(), Q);
   if (!rp) return std::nullopt;
   const auto uv0 = cam.Project(rp->point_mm);
   if (!uv0) return std::nullopt;
@@ -151,12 +148,10 @@ std::optional<Eigen::Vector2d> ImageOfIntraocularPoint(const EyeScene& s,
   Residual f = [&](const Eigen::Vector2d& uv) -> std::optional<Eigen::Vector2d> {
     const auto ray = CameraRay(s, cam, uv);
     if (!ray) return std::nullopt;
-    const auto tc =
-        IntersectSphere(ray->origin, ray->direction, e.cornea_center_mm, e.cornea_radius_mm);
+    const auto tc = e.cornea.Intersect(ray->origin, ray->direction);
     if (!tc) return std::nullopt;
     const Eigen::Vector3d p = ray->origin + *tc * ray->direction;
-    const auto dt = Refract(ray->direction.normalized(), (p - e.cornea_center_mm).normalized(), 1.0,
-                            s.n_cornea);
+    const auto dt = Refract(ray->direction.normalized(), e.cornea.Normal(p), 1.0, s.n_cornea);
     if (!dt) return std::nullopt;
     const auto t = IntersectPlane(p, *dt, Q, e.optical_axis);
     if (!t) return std::nullopt;
@@ -173,6 +168,7 @@ GroundTruth ComputeGroundTruth(const EyeScene& s, const CameraIntrinsics& cam, d
   const EyePose& e = s.pose;
   t.cornea_center_mm = e.cornea_center_mm;
   t.cornea_radius_mm = e.cornea_radius_mm;
+  t.cornea_asphericity_q = e.cornea_asphericity_q;
   t.cornea_refractive_index = s.n_cornea;
   t.pupil_center_mm = e.pupil_center_mm;
   t.pupil_diameter_mm = 2 * e.pupil_radius_mm;
@@ -204,8 +200,7 @@ GroundTruth ComputeGroundTruth(const EyeScene& s, const CameraIntrinsics& cam, d
   for (const SceneLight& l : s.leds) {
     GlintTruth g;
     g.led = l.id;
-    const auto sp = SolveSphereReflection(e.cornea_center_mm, e.cornea_radius_mm, l.position_mm,
-                                          Eigen::Vector3d::Zero());
+    const auto sp = SolveCorneaReflection(e.cornea, l.position_mm, Eigen::Vector3d::Zero());
     if (sp) {
       Eigen::Vector3d P = sp->point_mm;
       double cos_i = sp->cos_incidence;
@@ -217,11 +212,10 @@ GroundTruth ComputeGroundTruth(const EyeScene& s, const CameraIntrinsics& cam, d
         Residual f = [&](const Eigen::Vector2d& q) -> std::optional<Eigen::Vector2d> {
           const auto ray = CameraRay(s, cam, q);
           if (!ray) return std::nullopt;
-          const auto tc =
-              IntersectSphere(ray->origin, ray->direction, e.cornea_center_mm, e.cornea_radius_mm);
+          const auto tc = e.cornea.Intersect(ray->origin, ray->direction);
           if (!tc) return std::nullopt;
           const Eigen::Vector3d p = ray->origin + *tc * ray->direction;
-          const Eigen::Vector3d n = (p - e.cornea_center_mm).normalized();
+          const Eigen::Vector3d n = e.cornea.Normal(p);
           const Eigen::Vector3d r = Reflect(ray->direction.normalized(), n);
           const LensPassage o2 = PassLensOutward(s, p, r);
           if (!o2.valid) return std::nullopt;
@@ -239,8 +233,10 @@ GroundTruth ComputeGroundTruth(const EyeScene& s, const CameraIntrinsics& cam, d
         const bool on_cap = (P - e.rotation_center_mm).norm() > e.eyeball_radius_mm;
         g.visible =
             on_cap && cam.Contains(*uv) && RayReachesCornea(s, s.lens ? cam.PixelRay(*uv) : P, opt);
+        // Conic: the local mean-area radius of curvature at P (the apical R for the sphere).
         const VirtualImage vi =
-            ConvexMirrorImage(e.cornea_radius_mm, l.radius_mm, (l.position_mm - P).norm());
+            ConvexMirrorImage(e.cornea.EffectiveMirrorRadius(e.cornea.AxisDistance(P)), l.radius_mm,
+                              (l.position_mm - P).norm());
         g.radius_px = s.focal_px * vi.radius_mm / (P.norm() + vi.depth_mm);
         if (g.visible && opt.glints) {
           const double rad = FresnelReflectance(cos_i, 1.0, s.n_cornea) * LedRadiance(s, l, P);

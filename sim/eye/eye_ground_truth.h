@@ -1,6 +1,6 @@
 // Exact ground truth of one eye image, solved analytically from the same scene the ray tracer
-// renders: glints by the law of reflection (corneal_reflection.h), the pupil by Snell
-// refraction (corneal_refraction.h); with spectacles, both are refined through the lens by
+// renders: glints by the law of reflection, the pupil by Snell refraction, on the spherical or
+// conic anterior cornea (cornea_surface.h); with spectacles, both are refined through the lens by
 // Newton iteration on the pixel position of the full traced path. Visibility (lids, lashes,
 // image bounds) is checked by tracing the pixel ray through the scene.
 #pragma once

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "sim/eye/eye_test_fixtures.h"
 #include "sim/eye/ray_optics.h"
@@ -24,23 +25,25 @@ double RayPointDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& d,
 bool ToCornea(const EyeScene& s, const CameraIntrinsics& cam, const Eigen::Vector2d& uv,
               Eigen::Vector3d* P, Eigen::Vector3d* d) {
   const LensPassage p = PassLens(s, Eigen::Vector3d::Zero(), cam.PixelRay(uv));
-  const auto t =
-      IntersectSphere(p.origin, p.direction, s.pose.cornea_center_mm, s.pose.cornea_radius_mm);
+  const auto t = s.pose.cornea.Intersect(p.origin, p.direction);
   if (!t) return false;
   *P = p.origin + *t * p.direction;
   *d = p.direction.normalized();
   return true;
 }
 
-class GroundTruthTest : public ::testing::TestWithParam<bool> {};
+// (spectacles, cornea_asphericity_q)
+class GroundTruthTest : public ::testing::TestWithParam<std::tuple<bool, double>> {};
 
-// Re-traces the truth: the pixel ray through each glint reflects off the cornea into its LED;
-// the pixel ray through each pupil boundary point refracts onto the 3D pupil boundary, and the
-// renderer's tracer sees pupil just inside it and iris just outside.
+// Re-traces the truth: the pixel ray through each glint reflects off the cornea (sphere or
+// conicoid) into its LED; the pixel ray through the pupil centre and each pupil boundary point
+// refracts onto the 3D point, and the renderer's tracer sees pupil just inside the boundary and
+// iris just outside.
 TEST_P(GroundTruthTest, TruthPointsReTraceExactly) {
-  const bool spectacles = GetParam();
+  const auto [spectacles, q] = GetParam();
   const EyeRig rig = V3Rig();
   EyeAnatomy a = TypicalAnatomy();
+  a.cornea_asphericity_q = q;
   if (spectacles) {
     SpectacleLens lens;
     lens.back_radius_mm = 120;  // weak meniscus, -1.5 D-ish
@@ -61,12 +64,20 @@ TEST_P(GroundTruthTest, TruthPointsReTraceExactly) {
     ++visible;
     Eigen::Vector3d P, d;
     ASSERT_TRUE(ToCornea(s, rig.camera, g.px, &P, &d));
-    const Eigen::Vector3d n = (P - s.pose.cornea_center_mm).normalized();
+    const Eigen::Vector3d n = s.pose.cornea.Normal(P);
     const LensPassage out = PassLensOutward(s, P, Reflect(d, n));
     EXPECT_EQ(out.through_lens, spectacles);
     EXPECT_LT(RayPointDistance(out.origin, out.direction, s.leds[i].position_mm), 1e-5) << g.led;
   }
   EXPECT_EQ(visible, 3);
+  EXPECT_DOUBLE_EQ(gt.truth.cornea_asphericity_q, q);
+  {
+    Eigen::Vector3d P, d;
+    ASSERT_TRUE(ToCornea(s, rig.camera, gt.truth.pupil_center_px, &P, &d));
+    const auto t = Refract(d, s.pose.cornea.Normal(P), 1.0, s.n_cornea);
+    ASSERT_TRUE(t.has_value());
+    EXPECT_LT(RayPointDistance(P, *t, s.pose.pupil_center_mm), 1e-6);
+  }
   const Eigen::Vector3d e1 = s.pose.R_cam_from_eye.col(0), e2 = s.pose.R_cam_from_eye.col(1);
   const Ellipse& el = gt.truth.pupil_ellipse;
   for (int k = 0; k < 12; ++k) {
@@ -77,7 +88,7 @@ TEST_P(GroundTruthTest, TruthPointsReTraceExactly) {
     ASSERT_TRUE(uv.has_value());
     Eigen::Vector3d P, d;
     ASSERT_TRUE(ToCornea(s, rig.camera, *uv, &P, &d));
-    const auto t = Refract(d, (P - s.pose.cornea_center_mm).normalized(), 1.0, s.n_cornea);
+    const auto t = Refract(d, s.pose.cornea.Normal(P), 1.0, s.n_cornea);
     ASSERT_TRUE(t.has_value());
     EXPECT_LT(RayPointDistance(P, *t, Q), 1e-6);
     const Eigen::Vector2d towards = (el.Center() - *uv).normalized();
@@ -91,7 +102,9 @@ TEST_P(GroundTruthTest, TruthPointsReTraceExactly) {
   EXPECT_LT(std::abs(el.a - el.b) / el.a, 0.2);
 }
 
-INSTANTIATE_TEST_SUITE_P(WithAndWithoutSpectacles, GroundTruthTest, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(SpectaclesAndCornea, GroundTruthTest,
+                         ::testing::Combine(::testing::Bool(),
+                                            ::testing::Values(0.0, -0.26, -0.5)));
 
 TEST(GroundTruth, SpectacleLensAddsSpuriousGlintsThatObeyReflection) {
   const EyeRig rig = V3Rig();

@@ -323,10 +323,11 @@ TEST(EyeTruthJson, HasEveryDocumentedKey) {
   const EyeRender r =
       RenderEye(V3Rig(), TypicalAnatomy(), EyeSide::kRight, EyeState{}, RenderOptions{}, 1);
   const nlohmann::json j = ToJson(r.truth);
-  for (const char* key : {"pupil_center_px", "pupil_ellipse", "glints", "spurious_glints",
-                          "cornea_center_mm", "cornea_radius_mm", "cornea_refractive_index",
-                          "pupil_center_mm", "pupil_diameter_mm", "leds_mm", "optical_axis",
-                          "visual_axis", "rotation_center_mm", "blink", "pupil_visible_fraction"})
+  for (const char* key :
+       {"pupil_center_px", "pupil_ellipse", "glints", "spurious_glints", "cornea_center_mm",
+        "cornea_radius_mm", "cornea_asphericity_q", "cornea_refractive_index", "pupil_center_mm",
+        "pupil_diameter_mm", "leds_mm", "optical_axis", "visual_axis", "rotation_center_mm",
+        "blink", "pupil_visible_fraction"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["glints"].size(), 3u);
   EXPECT_EQ(j["glints"][0]["led"], "led0");

@@ -187,9 +187,6 @@ double EyeScene::LowerLidY(double X) const {
 EyeScene PrepareEyeScene(const EyeRig& rig, const EyeAnatomy& a, EyeSide side,
                          const EyeState& state, const RenderOptions& options) {
   (void)options;
-  if (a.cornea_asphericity_q != 0)
-    throw std::invalid_argument(
-        "EyeAnatomy.cornea_asphericity_q: only a spherical cornea (0) is implemented");
   if (!(a.cornea_refractive_index > 1))
     throw std::invalid_argument("EyeAnatomy.cornea_refractive_index must be > 1");
   if (state.blink < 0 || state.blink > 1)
@@ -511,10 +508,10 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
       }
     }
   } else {
-    // Inside the fissure: the globe (union of the sclera and cornea spheres).
+    // Inside the fissure: the globe (union of the sclera sphere and the corneal cap).
     const EyePose& e = s.pose;
     const auto te = IntersectSphere(o, d, c, e.eyeball_radius_mm);
-    const auto tc = IntersectSphere(o, d, e.cornea_center_mm, e.cornea_radius_mm);
+    const auto tc = e.cornea.Intersect(o, d);  // the corneal cap (sphere or conicoid)
     const double R = s.lid_radius_mm;
     // Contact shadow of the lids on the globe.
     const double lid_shadow = (1 - (s.mascara ? 0.6 : 0.45) * ExpNeg((Yu - Y) * R / 1.0)) *
@@ -527,7 +524,10 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
     } else if (tc && (!te || *tc < *te)) {
       hit.on_cornea = true;
       const Eigen::Vector3d p = o + *tc * d;
-      const Eigen::Vector3d n = (p - e.cornea_center_mm) / e.cornea_radius_mm;
+      // (Sphere: the pre-conic arithmetic, bit for bit.)
+      const Eigen::Vector3d n = e.cornea.IsSphere()
+                                    ? Eigen::Vector3d((p - e.cornea_center_mm) / e.cornea_radius_mm)
+                                    : e.cornea.Normal(p);
       const Eigen::Vector3d du = d.normalized();
       const double cos_i = -du.dot(n);
       const auto dt = Refract(du, n, 1.0, s.n_cornea);
@@ -536,8 +536,7 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
       double r_iris = 1e30;
       if (ti) {
         q = p + *ti * *dt;
-        if ((q - e.cornea_center_mm).squaredNorm() < e.cornea_radius_mm * e.cornea_radius_mm)
-          r_iris = (q - e.iris_center_mm).norm();
+        if (e.cornea.Contains(q)) r_iris = (q - e.iris_center_mm).norm();
       }
       const double transmit = shade ? 1 - FresnelReflectance(cos_i, 1.0, s.n_cornea) : 1;
       const double visible_iris = std::min(s.iris_radius_mm, e.limbus_radius_mm);

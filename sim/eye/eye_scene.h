@@ -6,7 +6,8 @@
 // (a paraboloid bowl face_depth_mm in front of the rotation centre, rising towards the camera
 // with face_curvature_per_mm) united with the lid surface (a sphere
 // about the rotation centre, lid_clearance_mm beyond the corneal apex) that has the palpebral
-// fissure cut out; behind the fissure the globe: sclera sphere united with the cornea sphere,
+// fissure cut out; behind the fissure the globe: sclera sphere united with the corneal cap
+// (sphere or conicoid up to the limbus, cornea_surface.h),
 // refraction at the cornea into index n, then the iris plane with the pupil aperture.
 // Shading: Lambertian near-IR from each LED (inverse square, cos^m emission cone) + ambient.
 #pragma once

@@ -33,6 +33,7 @@ nlohmann::json ToJson(const EyeTruth& t) {
   if (!t.fourth_purkinje.empty()) j["fourth_purkinje"] = Glints(t.fourth_purkinje);
   j["cornea_center_mm"] = Vec(t.cornea_center_mm);
   j["cornea_radius_mm"] = t.cornea_radius_mm;
+  j["cornea_asphericity_q"] = t.cornea_asphericity_q;
   j["cornea_refractive_index"] = t.cornea_refractive_index;
   j["pupil_center_mm"] = Vec(t.pupil_center_mm);
   j["pupil_diameter_mm"] = t.pupil_diameter_mm;

@@ -30,8 +30,11 @@ struct EyeTruth {
   std::vector<GlintTruth> spurious_glints;  // reflections on spectacle surfaces (led id +
                                             // "@lens_front" / "@lens_back")
   std::vector<GlintTruth> fourth_purkinje;  // P4 images (led id + "@P4"), when rendered
+  // Anterior cornea: apical sphere (centre of curvature at the apex, apical radius) and the
+  // conic constant Q of the conicoid (0: the sphere itself; see sim/eye/cornea_surface.h).
   Eigen::Vector3d cornea_center_mm{0, 0, 0};
   double cornea_radius_mm = 0;
+  double cornea_asphericity_q = 0;
   double cornea_refractive_index = 0;
   Eigen::Vector3d pupil_center_mm{0, 0, 0};
   double pupil_diameter_mm = 0;

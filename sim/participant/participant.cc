@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/eye/cornea_surface.h"
+
 namespace purkinje::sim {
 namespace {
 
@@ -231,7 +233,16 @@ double MaxScleraRadiusMm(const EyeAnatomy& a) {
   // radius sqrt(r^2 + z^2).
   const double r = a.iris_radius_mm, rc = a.cornea_radius_mm;
   const double z = a.cornea_center_to_rotation_mm + std::sqrt(std::max(0.0, rc * rc - r * r));
-  return std::sqrt(r * r + z * z);
+  const double sphere = std::sqrt(r * r + z * z);
+  if (a.cornea_asphericity_q == 0) return sphere;
+  // Conic cornea (sim/eye/cornea_surface.h): the circle of radius r lies at the sag depth s
+  // behind the apex, i.e. d + rc - s in front of the rotation centre. The smaller of the two
+  // caps: both the conic eye and the same eye rendered with a spherical cornea (the 2D study's
+  // `sphere` condition) keep the iris edge and the glints uncovered, with the same sclera.
+  const auto sag = CorneaSurface::Sag(rc, a.cornea_asphericity_q, r);
+  if (!sag) return sphere;
+  const double zc = a.cornea_center_to_rotation_mm + rc - *sag;
+  return std::min(sphere, std::sqrt(r * r + zc * zc));
 }
 
 Participant PopulationModel::Sample(uint64_t seed, int index) const {

@@ -136,8 +136,10 @@ struct ParamDistribution {
 };
 
 /// Largest sclera (eyeball) radius, mm, for which the sclera sphere about the rotation centre
-/// meets the anterior cornea sphere no further out than the limbus (the iris radius): a larger
-/// sclera would hide the corneal periphery. PopulationModel::Sample caps each eye at it.
+/// meets the anterior cornea no further out than the limbus (the iris radius): a larger
+/// sclera would hide the corneal periphery. For a conic cornea (Q != 0) the smaller of the caps
+/// for the conicoid and for its apical sphere, so the eye is valid rendered either way.
+/// PopulationModel::Sample caps each eye at it.
 double MaxScleraRadiusMm(const EyeAnatomy& anatomy);
 
 class PopulationModel {
