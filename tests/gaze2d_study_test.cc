@@ -23,6 +23,8 @@ constexpr int kRegressionFrameStride = 10;
 // scored test frames per eye invalid; pupil in 97.8 % of the frames. The bounds hold the
 // issue's goals (the stronger mapping <= 0.5 deg and >= 2x better than the thesis pipeline)
 // and the thesis pipeline's own figure to about +-15 %.
+// Re-measured at 17:05 UTC with the conic cornea (population Q, the default): thesis polynomial
+// 2.38 / 2.45 deg, ridge cubic 2.40 / 2.47, Guestrin 0.35 / 0.32 (same bounds).
 constexpr double kMinPupilFraction = 0.95;
 constexpr double kMaxInvalidFraction = 0.05;
 constexpr double kThesisMinDeg = 2.05, kThesisMaxDeg = 2.8;
@@ -44,6 +46,10 @@ Gaze2dStudyOptions RegressionOptions() {
   // in most frames, so every calibration is (rightly) refused; the regression runs the same
   // person without them (the study's `spectacles: none` condition).
   o.spectacles = false;
+  // The population's aspheric corneas (participant 0: Q = -0.56), the study's default
+  // condition. With `sphere` (the same person with Q = 0) the figures were thesis 2.39 / 2.43,
+  // Guestrin 0.33 / 0.30 deg (docs/gaze2d_study.md); both hold these bounds.
+  o.population_cornea = true;
   return o;
 }
 

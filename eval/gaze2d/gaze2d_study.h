@@ -64,7 +64,7 @@ struct Gaze2dStudyOptions {
   /// (scenes/population: Navarro's N(-0.26, 0.15)); false renders the same participants with
   /// a spherical cornea of the same apical radius (Q = 0), the model the Guestrin & Eizenman
   /// mapping assumes (study file `conditions.cornea: population|sphere`).
-  bool population_cornea = false;
+  bool population_cornea = true;
   double test_settle_s = 0.8;         // test window start after target onset
   double test_tail_s = 0.1;           // test window end before target offset
   bool pog_filter = true;             // eq 3.28 on the test estimates

@@ -116,17 +116,17 @@ TEST(Gaze2dStudy, BadStudyFileNamesTheField) {
   }
 }
 
-// The cornea condition is a study-file key: 'sphere' (the default run) or 'population'; any
+// The cornea condition is a study-file key: 'population' (the default run) or 'sphere'; any
 // other value is refused naming the key and line.
 TEST(Gaze2dStudy, CorneaConditionComesFromTheStudyFile) {
   const Gaze2dStudyOptions d = Gaze2dStudyOptions::Defaults();
-  EXPECT_FALSE(d.population_cornea);
-  EXPECT_EQ(d.ToJson()["cornea"], "sphere");
+  EXPECT_TRUE(d.population_cornea);
+  EXPECT_EQ(d.ToJson()["cornea"], "population");
   std::ifstream in(d.study_file);
   std::stringstream text;
   text << in.rdbuf();
   const std::string original = text.str();
-  const std::string key = "cornea: sphere";
+  const std::string key = "cornea: population";
   const size_t at = original.find(key);
   ASSERT_NE(at, std::string::npos);
   const std::string path =

@@ -30,9 +30,9 @@ conditions:                   # simulator knobs the study can turn (see the repo
   spectacles: none
   # population: each participant's aspheric anterior cornea (conic constant Q, Navarro
   # N(-0.26, 0.15) in scenes/population); sphere: the same participants with Q = 0 (the
-  # spherical cornea the thesis and the Guestrin & Eizenman model assume). Both figures are in
-  # docs/gaze2d_study.md.
-  cornea: sphere
+  # spherical cornea the thesis and the Guestrin & Eizenman model assume). The regression
+  # bounds hold with either; both figures are in docs/gaze2d_study.md.
+  cornea: population
 
 # Thesis pipeline first; configured in scenes/tracker/gaze2d.yaml (mappings).
 mappings: [thesis_polynomial, ridge_cubic, guestrin]
