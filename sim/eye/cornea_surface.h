@@ -53,7 +53,8 @@ class CorneaSurface {
   /// nullopt on a miss, a grazing ray (tangent within rounding), or an entry beyond the limbus.
   std::optional<double> Intersect(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                                   double t_min = 1e-9) const;
-  /// The same for a ray inside the eye leaving through the cap (outward crossing).
+  /// The same for a ray inside the eye leaving through the cap (outward crossing). (Sphere: the
+  /// pre-conic far root of the sphere, without the limbus test.)
   std::optional<double> IntersectExit(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
                                       double t_min = 1e-9) const;
 
