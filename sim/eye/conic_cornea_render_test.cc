@@ -169,8 +169,9 @@ TEST(ConicCornea, GlintDisplacementFromTheSphereGrowsAwayFromTheApex) {
                   (a.truth.pupil_center_px - b.truth.pupil_center_px).norm());
       ASSERT_GE(by_r.size(), 2u);
       std::sort(by_r.begin(), by_r.end());
-      if (by_r.back().first > by_r.front().first + 0.5)
+      if (by_r.back().first > by_r.front().first + 0.5) {
         EXPECT_GT(by_r.back().second, by_r.front().second) << q << " " << yaw << "," << pitch;
+      }
     }
   }
 }

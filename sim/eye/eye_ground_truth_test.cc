@@ -104,7 +104,7 @@ TEST_P(GroundTruthTest, TruthPointsReTraceExactly) {
 
 INSTANTIATE_TEST_SUITE_P(SpectaclesAndCornea, GroundTruthTest,
                          ::testing::Combine(::testing::Bool(),
-                                            ::testing::Values(0.0, -0.26, -0.5)));
+                                            ::testing::Values(0.0, -0.26, -0.5, -1.0)));
 
 TEST(GroundTruth, SpectacleLensAddsSpuriousGlintsThatObeyReflection) {
   const EyeRig rig = V3Rig();
