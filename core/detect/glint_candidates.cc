@@ -4,6 +4,8 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "core/detect/glint_split.h"
+
 namespace purkinje {
 
 cv::Rect GlintRoi(const Eigen::Vector2d& center_px, const cv::Size& size, const GlintParams& p) {
@@ -56,11 +58,20 @@ GlintCandidateResult FindGlintCandidates(const cv::Mat& gray, const Eigen::Vecto
   // is dominated by the glint itself; the lower half is skewed by the pupil/iris edge the
   // glint often sits on, which would pull a full-region centroid by up to ~0.7 px.
   std::vector<double> sw(n, 0), su(n, 0), sv(n, 0), peak(n, 0);
+  // Region moments (unweighted pixel centres) for the merged-glint split.
+  std::vector<double> mu(n, 0), mv(n, 0), muu(n, 0), muv(n, 0), mvv(n, 0);
   for (int y = 0; y < labels.rows; ++y) {
     const int* lrow = labels.ptr<int>(y);
     const uint8_t* frow = filtered.ptr<uint8_t>(y);
     for (int x = 0; x < labels.cols; ++x) {
-      if (lrow[x] != 0) peak[lrow[x]] = std::max(peak[lrow[x]], static_cast<double>(frow[x]));
+      const int l = lrow[x];
+      if (l == 0) continue;
+      peak[l] = std::max(peak[l], static_cast<double>(frow[x]));
+      mu[l] += x;
+      mv[l] += y;
+      muu[l] += static_cast<double>(x) * x;
+      muv[l] += static_cast<double>(x) * y;
+      mvv[l] += static_cast<double>(y) * y;
     }
   }
   for (int y = 0; y < labels.rows; ++y) {
@@ -84,6 +95,39 @@ GlintCandidateResult FindGlintCandidates(const cv::Mat& gray, const Eigen::Vecto
     c.px = {out.roi.x + su[l] / sw[l], out.roi.y + sv[l] / sw[l]};
     c.area_px2 = area;
     c.peak = peak[l];
+    c.moments.area_px2 = area;
+    c.moments.centroid_px = {mu[l] / area, mv[l] / area};
+    c.moments.covariance_px2 << muu[l] / area -
+                                    c.moments.centroid_px.x() * c.moments.centroid_px.x(),
+        muv[l] / area - c.moments.centroid_px.x() * c.moments.centroid_px.y(), 0,
+        mvv[l] / area - c.moments.centroid_px.y() * c.moments.centroid_px.y();
+    c.moments.covariance_px2(1, 0) = c.moments.covariance_px2(0, 1);
+    c.moments.centroid_px += Eigen::Vector2d(out.roi.x, out.roi.y);
+    // Local contrast: the peak minus the mean filtered level of the pixels outside the region
+    // within `contrast_ring_px` of its bounding box (other regions included).
+    const int x0 = std::max(0, stats.at<int>(l, cv::CC_STAT_LEFT) - params.contrast_ring_px);
+    const int y0 = std::max(0, stats.at<int>(l, cv::CC_STAT_TOP) - params.contrast_ring_px);
+    const int x1 =
+        std::min(labels.cols, stats.at<int>(l, cv::CC_STAT_LEFT) +
+                                  stats.at<int>(l, cv::CC_STAT_WIDTH) + params.contrast_ring_px);
+    const int y1 =
+        std::min(labels.rows, stats.at<int>(l, cv::CC_STAT_TOP) +
+                                  stats.at<int>(l, cv::CC_STAT_HEIGHT) + params.contrast_ring_px);
+    double ring_sum = 0;
+    int ring_n = 0;
+    for (int y = y0; y < y1; ++y) {
+      const int* lrow = labels.ptr<int>(y);
+      const uint8_t* frow = filtered.ptr<uint8_t>(y);
+      for (int x = x0; x < x1; ++x) {
+        if (lrow[x] == l) continue;
+        ring_sum += frow[x];
+        ++ring_n;
+      }
+    }
+    c.local_contrast = ring_n ? c.peak - ring_sum / ring_n : c.peak;
+    // Beyond the thesis: a region barely brighter than its surround is bright skin or sclera
+    // crossing the (clamped) threshold in noise, not the image of an LED.
+    if (c.local_contrast < params.min_local_contrast) continue;
     out.candidates.push_back(c);
   }
   std::stable_sort(out.candidates.begin(), out.candidates.end(),
@@ -92,6 +136,37 @@ GlintCandidateResult FindGlintCandidates(const cv::Mat& gray, const Eigen::Vecto
                    });
   if (static_cast<int>(out.candidates.size()) > params.max_candidates) {
     out.candidates.resize(params.max_candidates);
+  }
+
+  // Beyond the thesis: a region too large for one glint of the expected radius r_e and shaped
+  // like two merged discs is split (glint_split.h). The split list is an alternative; the
+  // caller lets the template match decide which list explains the glints (eye_tracker.cc).
+  if (params.split_min_area_factor > 0 && params.expected_radius_px > 0) {
+    const double r_e = params.expected_radius_px;
+    bool any = false;
+    std::vector<GlintCandidate> split;
+    for (const GlintCandidate& c : out.candidates) {
+      std::optional<TwoDiscSplit> s;
+      if (c.area_px2 >= params.split_min_area_factor * M_PI * r_e * r_e) {
+        s = FitTwoDiscs(c.moments);
+        if (s && !(s->separation_px >= params.split_min_separation_factor * r_e &&
+                   s->separation_px <= params.split_max_separation_factor * r_e))
+          s.reset();
+      }
+      if (!s) {
+        split.push_back(c);
+        continue;
+      }
+      any = true;
+      for (const Eigen::Vector2d& p : {s->first_px, s->second_px}) {
+        GlintCandidate h = c;
+        h.px = p;
+        h.area_px2 = 0.5 * c.area_px2;
+        h.split = true;
+        split.push_back(h);
+      }
+    }
+    if (any) out.split_candidates = std::move(split);
   }
   return out;
 }

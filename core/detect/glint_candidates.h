@@ -11,13 +11,17 @@
 #include <vector>
 
 #include "core/detect/glint_params.h"
+#include "core/detect/glint_split.h"
 
 namespace purkinje {
 
 struct GlintCandidate {
-  Eigen::Vector2d px{0, 0};  // intensity-weighted centroid, full-image pixels
-  double area_px2 = 0;       // pixel count of the thresholded region
-  double peak = 0;           // highest filtered intensity in the region (0..255)
+  Eigen::Vector2d px{0, 0};   // intensity-weighted centroid, full-image pixels
+  double area_px2 = 0;        // pixel count of the thresholded region
+  double peak = 0;            // highest filtered intensity in the region (0..255)
+  RegionMoments moments;      // of the region's pixels (full-image px), for the merge split
+  double local_contrast = 0;  // peak minus the mean level around the region (grey levels)
+  bool split = false;         // one half of a region split as two merged glints
 };
 
 struct GlintCandidateResult {
@@ -25,6 +29,9 @@ struct GlintCandidateResult {
   double threshold = 0;                    // eq 3.17 after clamping
   std::vector<GlintCandidate> candidates;  // brightest first, at most params.max_candidates
   cv::Mat binary;                          // ROI-sized CV_8U threshold image (for --steps-out)
+  // Beyond the thesis: `candidates` with every region that looks like two merged glints
+  // replaced by its two halves (see FindGlintCandidates); empty when no region was split.
+  std::vector<GlintCandidate> split_candidates;
 };
 
 /// The glint ROI (params.roi_*) centred on `center_px`, clipped to an image of `size`.
@@ -32,6 +39,10 @@ cv::Rect GlintRoi(const Eigen::Vector2d& center_px, const cv::Size& size, const 
 
 /// Finds candidates in `gray` (CV_8U) inside GlintRoi(center_px). An empty ROI or an image
 /// that is not CV_8UC1 gives an empty candidate list (roi empty), never garbage.
+/// With params.split_min_area_factor > 0 and a known params.expected_radius_px r_e, a region
+/// of area >= split_min_area_factor x pi r_e^2 whose two-disc fit (FitTwoDiscs) puts the
+/// centres split_min_separation_factor..split_max_separation_factor x r_e apart is replaced,
+/// in `split_candidates`, by the two disc centres.
 GlintCandidateResult FindGlintCandidates(const cv::Mat& gray, const Eigen::Vector2d& center_px,
                                          const GlintParams& params);
 

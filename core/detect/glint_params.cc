@@ -28,6 +28,21 @@ GlintParams LoadGlintParams(const ConfigNode& root) {
     p.expected_area_factor =
         g["expected_area_factor"].Checked(g.Get<double>("expected_area_factor"), 0, 1000);
   }
+  if (g.Has("min_local_contrast")) {
+    p.min_local_contrast =
+        g["min_local_contrast"].Checked(g.Get<double>("min_local_contrast"), 0, 255);
+    if (g.Has("contrast_ring_px"))
+      p.contrast_ring_px =
+          static_cast<int>(g["contrast_ring_px"].Checked(g.Get<int>("contrast_ring_px"), 1, 50));
+  }
+  if (g.Has("split_min_area_factor")) {
+    p.split_min_area_factor =
+        g["split_min_area_factor"].Checked(g.Get<double>("split_min_area_factor"), 0, 1000);
+    p.split_min_separation_factor = g["split_min_separation_factor"].Checked(
+        g.Get<double>("split_min_separation_factor"), 0, 100);
+    p.split_max_separation_factor = g["split_max_separation_factor"].Checked(
+        g.Get<double>("split_max_separation_factor"), p.split_min_separation_factor, 100);
+  }
   if (g.Has("max_candidates")) {
     p.max_candidates =
         static_cast<int>(g["max_candidates"].Checked(g.Get<int>("max_candidates"), 2, 256));
@@ -36,6 +51,10 @@ GlintParams LoadGlintParams(const ConfigNode& root) {
   p.sort_distance_fraction =
       g["sort_distance_fraction"].Checked(g.Get<double>("sort_distance_fraction"), 0, 10);
   p.frame_match_px = g["frame_match_px"].Checked(g.Get<double>("frame_match_px"), 0, 1000);
+  if (g.Has("frame_match_min_glints")) {
+    p.frame_match_min_glints = static_cast<int>(
+        g["frame_match_min_glints"].Checked(g.Get<int>("frame_match_min_glints"), 1, 64));
+  }
   return p;
 }
 

@@ -25,10 +25,26 @@ struct GlintParams {
   // Beyond the thesis: with a template that knows the expected glint radius r (px), the upper
   // area limit is max(max_area_px2, this x pi r^2); 0 = Appendix A's fixed limit only.
   double expected_area_factor = 0;
+  // Beyond the thesis: a candidate's peak must exceed the mean filtered level of its
+  // surround (the pixels outside it within contrast_ring_px of its bounding box) by this many
+  // grey levels; 0 = off. Bright lid skin just above the clamped threshold breaks up into
+  // noise blobs that otherwise fill the candidate list and match the template.
+  double min_local_contrast = 0;
+  int contrast_ring_px = 3;
+  // Beyond the thesis: merged-glint split (glint_candidates.h, glint_split.h); 0 = off.
+  double split_min_area_factor = 0;        // region area >= this x pi r_e^2
+  double split_min_separation_factor = 1;  // fitted centre distance >= this x r_e ...
+  double split_max_separation_factor = 4;  // ... and <= this x r_e
+  // Expected glint radius r_e (px) of the scene; set at run time from the glint template
+  // (GlintTemplate::expected_glint_radius_px), not read from the file. 0 = unknown.
+  double expected_radius_px = 0;
   int max_candidates = 16;               // brightest candidates kept for the template search
   double sort_angle_deg = 45;            // eq 3.20, 3.23
   double sort_distance_fraction = 0.70;  // eq 3.19, 3.22, of the template distance
   double frame_match_px = 6;             // step 2b radius
+  // Step 2b keeps a match with at least this many glints found again. The thesis sets no
+  // minimum; 1 lets a lone glint (the others under a lid) keep its LED id from the last frame.
+  int frame_match_min_glints = 2;
 };
 
 /// Reads `glint` and `roi.glint_px` from a tracker config root. Throws ConfigError naming the

@@ -169,7 +169,7 @@ std::optional<GlintMatch> MatchGlintsToPrevious(const std::vector<Eigen::Vector2
     sum += params.frame_match_px > 0 ? d / params.frame_match_px : 0;
   }
   const int found = m.found();
-  if (found < 2) return std::nullopt;
+  if (found < std::max(1, params.frame_match_min_glints)) return std::nullopt;
   m.cost = sum / found;
   return m;
 }

@@ -78,15 +78,16 @@ std::optional<GlintMatch> MatchGlintTemplate(const std::vector<Eigen::Vector2d>&
                                              const GlintTemplate& tmpl, const GlintParams& params);
 
 /// Step 2b: each glint found in `previous` takes the nearest unused candidate within
-/// params.frame_match_px (closest pairs first). Returns nullopt when fewer than two glints
-/// are found again.
+/// params.frame_match_px (closest pairs first). Returns nullopt when fewer than
+/// params.frame_match_min_glints (>= 1) glints are found again.
 std::optional<GlintMatch> MatchGlintsToPrevious(const std::vector<Eigen::Vector2d>& candidates_px,
                                                 const GlintMatch& previous,
                                                 const GlintParams& params);
 
 /// Frame matching when `previous` is given and it finds every LED; otherwise the template
 /// search, whichever identifies more glints (ties go to the frame match). nullopt when
-/// neither identifies two glints.
+/// neither identifies any (the template search needs two, the frame match
+/// params.frame_match_min_glints).
 std::optional<GlintMatch> IdentifyGlints(const std::vector<Eigen::Vector2d>& candidates_px,
                                          const GlintTemplate& tmpl,
                                          const std::optional<GlintMatch>& previous,

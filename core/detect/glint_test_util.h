@@ -36,4 +36,29 @@ inline cv::Mat SyntheticEye(const cv::Size& size, const Eigen::Vector2d& pupil_p
   return out;
 }
 
+/// 640x480 eye patch with saturated glint discs as the renderer draws them: dark pupil disc on an
+/// iris grey, each glint a disc of `radius` (4x4 supersampled coverage) exposed 4x past white and
+/// clipped, then a 0.6 px optical blur.
+inline cv::Mat SaturatedGlintEye(const Eigen::Vector2d& pupil, double pupil_r,
+                                 const std::vector<Eigen::Vector2d>& glints, double radius) {
+  cv::Mat f(480, 640, CV_32F, cv::Scalar(60));
+  cv::circle(f, cv::Point(static_cast<int>(pupil.x()), static_cast<int>(pupil.y())),
+             static_cast<int>(pupil_r), cv::Scalar(4), cv::FILLED, cv::LINE_AA);
+  for (const Eigen::Vector2d& g : glints)
+    for (int y = static_cast<int>(g.y()) - 5; y <= static_cast<int>(g.y()) + 5; ++y)
+      for (int x = static_cast<int>(g.x()) - 5; x <= static_cast<int>(g.x()) + 5; ++x) {
+        int in = 0;
+        for (int sy = 0; sy < 4; ++sy)
+          for (int sx = 0; sx < 4; ++sx)
+            in +=
+                std::hypot(x - 0.375 + 0.25 * sx - g.x(), y - 0.375 + 0.25 * sy - g.y()) <= radius;
+        float& v = f.at<float>(y, x);
+        v = std::min(255.0f, v + static_cast<float>(4.0 * 255 * in / 16.0));
+      }
+  cv::GaussianBlur(f, f, cv::Size(0, 0), 0.6);
+  cv::Mat out;
+  f.convertTo(out, CV_8U);
+  return out;
+}
+
 }  // namespace purkinje::testing

@@ -143,11 +143,12 @@ EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
     // Beyond the thesis: Appendix A's area limit (60 px^2) suits the thesis camera's glints; a
     // template that knows the expected glint radius raises it (v2: r ~ 6.5 px).
     GlintParams glint_params = params_.glint;
-    if (template_ && template_->expected_glint_radius_px() &&
-        glint_params.expected_area_factor > 0) {
+    if (template_ && template_->expected_glint_radius_px()) {
       const double r = *template_->expected_glint_radius_px();
-      glint_params.max_area_px2 =
-          std::max(glint_params.max_area_px2, glint_params.expected_area_factor * M_PI * r * r);
+      glint_params.expected_radius_px = r;  // for the merged-glint split
+      if (glint_params.expected_area_factor > 0)
+        glint_params.max_area_px2 =
+            std::max(glint_params.max_area_px2, glint_params.expected_area_factor * M_PI * r * r);
     }
     GlintCandidateResult cands = FindGlintCandidates(gray, glint_center, glint_params);
     std::vector<Eigen::Vector2d> pts;
@@ -161,6 +162,21 @@ EyeFrameResult EyeTracker::Process(const cv::Mat& gray, TrackerDebug* debug) {
     }
     std::optional<GlintMatch> match;
     if (template_) match = IdentifyGlints(pts, *template_, last_glints_, params_.glint);
+    if (template_ && !cands.split_candidates.empty()) {
+      // Beyond the thesis: some region looked like two merged glints. The candidate list with
+      // those regions split is matched too (eq 3.18-3.23 / step 2b), and the list that
+      // identifies more glints wins; on a tie the lower residual (the unsplit list if equal).
+      std::vector<Eigen::Vector2d> split_pts;
+      for (const auto& c : cands.split_candidates) split_pts.push_back(c.px);
+      std::optional<GlintMatch> split_match =
+          IdentifyGlints(split_pts, *template_, last_glints_, params_.glint);
+      if (split_match &&
+          (!match || split_match->found() > match->found() ||
+           (split_match->found() == match->found() && split_match->cost < match->cost))) {
+        match = std::move(split_match);
+        r.glint_candidates = static_cast<int>(split_pts.size());
+      }
+    }
     last_glints_ = match;
     if (template_) {
       for (size_t k = 0; k < template_->size(); ++k) {

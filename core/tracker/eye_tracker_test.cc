@@ -185,6 +185,37 @@ TEST(EyeTracker, TemplateFromFirstFrameWhenSceneGivesOnlyIds) {
   EXPECT_NEAR(r.glints[1].px.x(), 333, 0.2);
 }
 
+// Two LEDs whose glints (r = 2.2 px) lie 3.7 px apart merge into one region (hardware v1).
+// With the template's expected glint radius the tracker offers the region split and the
+// template match identifies both glints; without it neither is identified (one candidate).
+TEST(EyeTracker, MergedGlintPairIsSplitAndIdentified) {
+  DarkRegionDetector det;
+  const Eigen::Vector2d pupil(320, 240), g1(306.2, 251.3), g2(309.9, 250.9);
+  const cv::Mat img = testing::SaturatedGlintEye(pupil, 30, {g1, g2}, 2.2);
+  auto tmpl = GlintTemplate::FromPositions({"a", "b"}, {{100, 100}, {103.7, 99.6}});
+  ASSERT_TRUE(tmpl);
+  {
+    EyeTracker plain(Params(), det, tmpl);
+    const EyeFrameResult r = plain.Process(img);
+    ASSERT_TRUE(r.pupil);
+    EXPECT_TRUE(r.glints.empty());
+    EXPECT_EQ(r.glint_candidates, 1);
+  }
+  tmpl->set_expected_glint_radius_px(2.2);
+  EyeTracker tr(Params(), det, tmpl);
+  for (int frame = 0; frame < 2; ++frame) {  // template search, then the frame match
+    const EyeFrameResult r = tr.Process(img);
+    ASSERT_TRUE(r.pupil);
+    ASSERT_EQ(r.glints.size(), 2u) << frame;
+    EXPECT_EQ(r.glint_candidates, 2);
+    EXPECT_EQ(r.glints[0].led, "a");
+    EXPECT_LT((r.glints[0].px - g1).norm(), 0.65) << frame;
+    EXPECT_LT((r.glints[1].px - g2).norm(), 0.65) << frame;
+    EXPECT_EQ(*r.glint_method,
+              frame == 0 ? GlintMatch::Method::kTemplate : GlintMatch::Method::kPreviousFrame);
+  }
+}
+
 TEST(EyeTracker, BadFramesAreGapsNotCrashes) {
   DarkRegionDetector det;
   EyeTracker tr(Params(), det, std::nullopt);

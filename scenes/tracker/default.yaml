@@ -125,9 +125,31 @@ glint:                       # A.3 (section 3.4.3)
   # identified 162 of 246 visible v2 glints, 200 px^2 238). Raising the fixed limit instead cost
   # 20-24 eyelid-occlusion glints on v3 (lid highlights become candidates); v1/v3 keep 60 here.
   expected_area_factor: 3
+  # Beyond the thesis: a candidate's peak must exceed the mean level around it (pixels within
+  # contrast_ring_px of its bounding box) by min_local_contrast grey levels; 0 = off. Bright
+  # lower-lid skin (~155) just above the 150 clamp breaks up into noise blobs that filled the
+  # candidate list and matched the 3-LED template 45 px below the pupil (eyelid occlusion).
+  # Measured on the benchmark set (det3 images, candidates within 5 px of a true glint vs the
+  # rest): true glints 128..255 (1st percentile >= 131 in every condition), other blobs <= 76
+  # except spectacle reflections of the LEDs (up to 211; real reflections, left to the template).
+  min_local_contrast: 100
+  contrast_ring_px: 3
+  # Beyond the thesis: merged glints (core/detect/glint_split.h). Two LEDs close together (v1:
+  # glints ~3.7 px apart, r ~2.2 px) threshold to one saturated region with no interior maximum.
+  # A region of area >= split_min_area_factor x pi r_e^2 (r_e the template's expected glint
+  # radius) whose two-disc fit puts the centres split_min..max_separation_factor x r_e apart is
+  # also offered as two candidates; the template match keeps whichever list identifies more
+  # glints. Measured on the benchmark set (det3 images): single glints fit 0.00-0.65 r_e apart
+  # (area up to 1.8 pi r_e^2), v1's merged pairs 1.11-1.95 r_e (area 1.84-2.70 pi r_e^2).
+  split_min_area_factor: 1.5
+  split_min_separation_factor: 1.0
+  split_max_separation_factor: 4.0
   sort_angle_deg: 45         # eq 3.20, 3.23
   sort_distance_fraction: 0.70  # eq 3.19, 3.22: of the template distance
   frame_match_px: 6          # step 2b: match to the previous frame within this distance
+  # Step 2b keeps a match with at least this many glints found again (the thesis sets no
+  # minimum). 1: a lone glint left by a lid keeps the LED id it had in the previous frame.
+  frame_match_min_glints: 1
   max_candidates: 16         # brightest candidates kept for the template search (not in thesis)
   # Template from the scene's LED layout (core/detect/glint_projection.h): glints of a
   # spherical cornea in primary position. Head frame: rotation centre + D = 5.3 mm along +z
