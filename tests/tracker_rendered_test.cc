@@ -12,6 +12,7 @@
 #include "core/detect/pupil_detector.h"
 #include "core/detect/pupil_params.h"
 #include "core/tracker/eye_tracker.h"
+#include "eval/tracking/scene_glint_layout.h"
 #include "sim/camera/sensor_model.h"
 #include "sim/eye/eye_renderer.h"
 #include "sim/scene/eye_rig_loader.h"
@@ -30,15 +31,14 @@ Figures RunRendered(const std::string& hardware, sim::EyeSide side, int frames) 
   const sim::StereoScene scene = sim::LoadStereoScene("scenes/hardware/" + hardware + ".yaml");
   const sim::EyeRig& rig = scene.Rig(side);
   const sim::Subject subject = sim::LoadSubject("scenes/subjects/default.yaml");
-  std::vector<std::string> ids;
-  std::vector<Eigen::Vector3d> leds;
-  for (const auto& l : rig.leds) {
-    ids.push_back(l.id);
-    leds.push_back(l.position_head_mm);
-  }
-  const auto tmpl =
-      ProjectGlintTemplate(rig.camera, rig.T_cam_from_head, ids, leds, LoadCorneaSphere(root));
+  // The template as `purkinje track` builds it: projected LED layout and expected glint radius.
+  const eval::SceneGlintLayout layout = eval::LoadSceneGlintLayout(
+      "scenes/hardware/" + hardware + ".yaml", side == sim::EyeSide::kLeft ? "left" : "right",
+      LoadCorneaSphere(root));
+  const std::vector<std::string>& ids = layout.led_ids;
+  const std::optional<GlintTemplate>& tmpl = layout.glint_template;
   EXPECT_TRUE(tmpl);
+  EXPECT_TRUE(tmpl && tmpl->expected_glint_radius_px());
   const auto det = MakePupilDetector("final", LoadPupilParams(root));
   EyeTracker tracker(LoadTrackerParams(root), *det, tmpl, ids);
   sim::SensorSettings sensor;
@@ -98,12 +98,12 @@ class TrackerRendered : public ::testing::TestWithParam<std::string> {};
 // Five frames sweeping gaze yaw -12..12 deg per eye. Every pupil is tracked, within 0.5 px
 // median of the truth, and no glint gets a wrong LED id. With hardware v3 (three LEDs, the
 // thesis design) every visible glint is identified. v1's two LEDs sit 6 mm apart at the nose
-// bridge: their glints are ~3.6 px apart and merge into one blob, so v1 glints cannot be
-// identified at 640x480; v2's glints are mostly hidden by the lower lid (2 of 10 visible)
-// and then lie ~40 px below the pupil (the glint ROI follows the template offset), large
-// (~130 px2, above the 60 px2 area limit of Appendix A; the limit now follows the scene's
-// expected glint size, which identifies 96.7 % of v2's visible glints on the benchmark set,
-// docs/detection_issue3.md) and crossed by lashes; the 2 visible here are still missed.
+// bridge: their glints are ~3.7 px apart and merge into one saturated blob, which the
+// candidate stage splits with a two-disc fit (core/detect/glint_split.h); every visible v1
+// glint is identified, the split centres within 0.55 px of the truth (measured 0.44 / 0.54 px
+// max, left / right). v2's glints are mostly hidden by the lower lid (2 of 10 visible), lie
+// ~40 px below the pupil, are large (~130 px2) and crossed by lashes: 2 of the 4 visible here
+// are identified (97.2 % of v2's visible glints on the benchmark set); not asserted.
 TEST_P(TrackerRendered, BothEyes) {
   for (const sim::EyeSide side : {sim::EyeSide::kLeft, sim::EyeSide::kRight}) {
     const std::string what = GetParam() + " " + sim::ToString(side);
@@ -113,6 +113,12 @@ TEST_P(TrackerRendered, BothEyes) {
     ASSERT_FALSE(f.pupil_err_px.empty()) << what;
     EXPECT_LT(f.pupil_err_px[f.pupil_err_px.size() / 2], 0.5) << what;
     EXPECT_EQ(f.identified_wrong, 0) << what;
+    if (GetParam() == "v1") {
+      EXPECT_EQ(f.visible_glints, 10) << what;
+      EXPECT_EQ(f.identified_right, f.visible_glints) << what;
+      ASSERT_FALSE(f.glint_err_px.empty());
+      EXPECT_LT(f.glint_err_px.back(), 0.55) << what;
+    }
     if (GetParam() == "v3") {
       EXPECT_EQ(f.visible_glints, 15) << what;
       EXPECT_EQ(f.identified_right, f.visible_glints) << what;

@@ -92,6 +92,7 @@ PupilParams LoadPupilParams(const ConfigNode& root) {
     b.prefer_first_candidate = BoolOr(s, "prefer_first_candidate", b.prefer_first_candidate);
     b.pupil_side_max_fraction =
         NumOr(s, "pupil_side_max_fraction", b.pupil_side_max_fraction, 0, 1);
+    b.lash_width_px = NumOr(s, "lash_width_px", b.lash_width_px, 0, 100);
     b.max_contrast_gain = NumOr(s, "max_contrast_gain", b.max_contrast_gain, 1, 64);
     b.min_contrast_range = NumOr(s, "min_contrast_range", b.min_contrast_range, 0, 255);
   }

@@ -68,6 +68,11 @@ struct StarburstParams {
   // inside and loses, although its step is the stronger. Falls back to the thesis rule when
   // no candidate of the ray qualifies.
   double pupil_side_max_fraction = 0;
+  // Beyond the thesis (0 = off): a crossing whose level this far beyond it (px along the ray)
+  // is back within pupil_side_max_fraction of the jump above the pupil level is a thin bright
+  // line inside the pupil (an IR-lit eyelash hanging over it), not the pupil edge: it is
+  // skipped and does not use up one of the ray's candidates_per_ray.
+  double lash_width_px = 0;
   bool normalize_contrast = true;
   double max_contrast_gain = 4.0;
   double min_contrast_range = 32;  // 1st..99th percentile range below which nothing is stretched

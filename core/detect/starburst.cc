@@ -173,6 +173,13 @@ std::optional<StarburstResult> FindStarburstPoints(const cv::Mat& gray8,
           const double in = Bilinear(filtered_f, xi.x(), xi.y()) - pupil_level;
           const double jump = Bilinear(filtered_f, xo.x(), xo.y()) - pupil_level;
           cand.pupil_side = in <= p.pupil_side_max_fraction * jump;
+          // Beyond the thesis: a lash over the pupil is bright for a few px and then the
+          // pupil again; the pupil edge (iris, lid, limbus) stays bright beyond it.
+          const Eigen::Vector2d xl = center_px + (r + p.lash_width_px) * dir;
+          if (p.lash_width_px > 0 && cand.pupil_side && Inside(gray8, xl) &&
+              Bilinear(filtered_f, xl.x(), xl.y()) - pupil_level <=
+                  p.pupil_side_max_fraction * jump)
+            continue;  // a lash crossing: not a candidate, the ray goes on
         }
       }
       cands.push_back(cand);

@@ -56,6 +56,12 @@ starburst:                   # A.2.2 (section 3.4.2 step 3)
   # levels above the pupil, core/detect/pupil_detector_test.cc ConfidenceFallsWithContrast)
   # from a limbus fit that the validity checks then refuse.
   pupil_side_max_fraction: 0.25
+  # Beyond the thesis (0 = off): a crossing whose level this many px further along the ray is
+  # back near the pupil level (within pupil_side_max_fraction of the jump) is an IR-lit lash
+  # over the pupil: skipped, so the ray goes on to the pupil edge instead of spending its
+  # candidates_per_ray on lashes (narrow-lid frames: rays stopped inside the pupil, the fit
+  # took the lid chord).
+  lash_width_px: 6
   # Beyond the thesis: stretch the ROI's 1st..99th percentiles to 0..255 (gain <= max) before
   # the Gaussian and Canny, so the absolute Canny thresholds also work in dark images.
   normalize_contrast: true
