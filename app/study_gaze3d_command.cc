@@ -20,6 +20,16 @@ StudySubcommand AddGaze3dStudyCommand(CLI::App& study) {
   c->add_option("--samples-per-target", opts->samples_per_target,
                 "Override samples_per_target of scenes/gaze3d/study.yaml (0: keep)")
       ->check(CLI::Range(0, 10000));
+  c->add_option("--tip-localisation", opts->tip_localisation,
+                "Hand-eye tip localisation used by the study (overrides scenes/gaze3d/study.yaml)")
+      ->check(CLI::IsMember({"bead", "marker_free", "annotator"}));
+  c->add_option("--depth-perception", opts->depth_perception,
+                "Participants' depth perception: population (participants.yaml) or perfect")
+      ->check(CLI::IsMember({"population", "perfect"}))
+      ->capture_default_str();
+  c->add_flag(
+      "--only-used-hand-eye", [opts](std::int64_t) { opts->all_hand_eye_conditions = false; },
+      "Run only the hand-eye condition the study uses (quicker)");
   c->add_flag(
       "--no-plots", [opts](std::int64_t) { opts->plots = false; }, "Skip gnuplot");
   return {c, [opts] { return eval::RunGaze3dStudy(*opts); }};

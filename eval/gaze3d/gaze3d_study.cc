@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <deque>
@@ -73,22 +74,45 @@ std::vector<StereoPgVectors> Smooth(const std::vector<StereoPgVectors>& pg, int 
 HandEyeFigure RunHandEye(RenderedEndoscope& view, const StereoRig& rig_cal,
                          const sim::PsmKinematics& psm, const Eigen::Isometry3d& T_true,
                          const Gaze3dStudyConfig& cfg, const ToolTipDetectorParams& detector,
+                         const ToolJointLocalizerParams& joint, TipLocalisation condition,
                          unsigned seed, Eigen::Isometry3d* T_est) {
   RenderedHandEyeOptions ho;
   ho.positions = cfg.hand_eye_positions;
   ho.max_renders = cfg.hand_eye_max_renders;
   ho.min_depth_mm = cfg.hand_eye_min_depth_mm;
   ho.max_depth_mm = cfg.hand_eye_max_depth_mm;
+  ho.localisation = condition;
+  ho.joint = joint;
+  ho.annotator_sd_px = cfg.annotator_sd_px;
+  ho.fit.huber_px = cfg.hand_eye_huber_px;
+  if (condition != TipLocalisation::kBead) {
+    ho.min_jaw_view_angle_deg = cfg.joint_min_view_angle_deg;
+    ho.max_jaw_view_angle_deg = cfg.joint_max_view_angle_deg;
+  }
   std::string why;
   const auto res = RunRenderedHandEye(view, rig_cal, psm, T_true, ho, detector, seed, &why);
-  if (!res) throw std::runtime_error("hand-eye: " + why);
+  if (!res) throw std::runtime_error(std::string("hand-eye (") + ToString(condition) + "): " + why);
   HandEyeFigure f;
+  f.condition = ToString(condition);
   f.positions = res->fit.used;
   f.renders = res->renders;
   f.tip = res->tip;
   f.transform_error_mm = res->transform_error_mm;
+  f.max_transform_error_mm = res->max_transform_error_mm;
   f.residual_mm = res->fit.mean_error_mm;
   f.rms_reprojection_px = res->fit.rms_reprojection_px;
+  for (const auto& o : res->observations) {
+    if (o.found) continue;
+    if (condition == TipLocalisation::kBead) {
+      for (auto fl : {o.failure_left, o.failure_right})
+        if (fl != ToolTipFailure::kNone) ++f.failures[ToString(fl)];
+    } else if (condition == TipLocalisation::kMarkerFree) {
+      for (auto fl : {o.joint_failure_left, o.joint_failure_right})
+        if (fl != ToolJointFailure::kNone) ++f.failures[ToString(fl)];
+    } else {
+      ++f.failures["hidden_or_outside"];
+    }
+  }
   *T_est = res->fit.T_endoscope_from_psm;
   return f;
 }
@@ -99,9 +123,12 @@ std::vector<FixationSamples> ManualBoard(const SyntheticParticipant& who,
                                          const std::vector<Eigen::Vector3d>& targets,
                                          const Gaze3dStudyConfig& cfg, int samples,
                                          std::mt19937& rng) {
-  std::normal_distribution<double> place(0.0, cfg.manual_placement_sd_mm),
-      tremor(0.0, cfg.manual_tool_tremor_sd_mm), head(0.0, cfg.manual_head_shift_pg_sd_px),
-      scatter(0.0, who.population().depth_scatter_sd_mm);
+  // (sd floored at 1e-12: std::normal_distribution needs sd > 0; the same draws are taken
+  // whatever the sd, so conditions stay paired.)
+  std::normal_distribution<double> place(0.0, std::max(1e-12, cfg.manual_placement_sd_mm)),
+      tremor(0.0, std::max(1e-12, cfg.manual_tool_tremor_sd_mm)),
+      head(0.0, std::max(1e-12, cfg.manual_head_shift_pg_sd_px)),
+      scatter(0.0, std::max(1e-12, who.population().depth_scatter_sd_mm));
   std::vector<FixationSamples> out;
   for (const auto& label : targets) {
     FixationSamples f;
@@ -292,6 +319,27 @@ Gaze3dStudyConfig Gaze3dStudyConfig::FromConfig(const ConfigNode& root) {
   const auto range = h["depth_range_mm"].AsNumbers(2);
   c.hand_eye_min_depth_mm = h.Checked(range[0], 1, 1000);
   c.hand_eye_max_depth_mm = h.Checked(range[1], c.hand_eye_min_depth_mm, 1000);
+  {
+    const ConfigNode conds = h["conditions"];
+    if (!conds.IsSequence() || conds.Size() == 0) conds.Fail("expected a non-empty list");
+    c.hand_eye_conditions.clear();
+    for (size_t i = 0; i < conds.Size(); ++i) {
+      const std::string name = conds.At(i).As<std::string>();
+      const auto t = ParseTipLocalisation(name);
+      if (!t) conds.At(i).Fail("expected bead | marker_free | annotator, got '" + name + "'");
+      c.hand_eye_conditions.push_back(*t);
+    }
+    const std::string used = h.Get<std::string>("tip_localisation");
+    const auto t = ParseTipLocalisation(used);
+    if (!t)
+      h["tip_localisation"].Fail("expected bead | marker_free | annotator, got '" + used + "'");
+    c.tip_localisation = *t;
+    c.annotator_sd_px = h["annotator_sd_px"].Checked(h.Get<double>("annotator_sd_px"), 0, 100);
+    const auto ang = h["joint_view_angle_deg"].AsNumbers(2);
+    c.joint_min_view_angle_deg = h["joint_view_angle_deg"].Checked(ang[0], 0, 180);
+    c.joint_max_view_angle_deg = h["joint_view_angle_deg"].Checked(ang[1], ang[0], 180);
+    c.hand_eye_huber_px = h["huber_px"].Checked(h.Get<double>("huber_px"), 0.01, 100);
+  }
   c.T_endoscope_from_psm[0] = ReadArmPose(h["psm1"]);
   c.T_endoscope_from_psm[1] = ReadArmPose(h["psm2"]);
   const ConfigNode d = root["depth_test"];
@@ -302,6 +350,7 @@ Gaze3dStudyConfig Gaze3dStudyConfig::FromConfig(const ConfigNode& root) {
   const ConfigNode rn = root["rendering"];
   c.endoscope_scene = rn.Get<std::string>("endoscope_scene");
   c.tip_detector = rn.Get<std::string>("tip_detector");
+  c.joint_localizer = rn.Get<std::string>("joint_localizer");
   c.image_noise_dn = rn.Checked(rn.Get<double>("image_noise_dn"), 0, 50);
   c.checkerboard_depths_mm = rn["checkerboard_depths_mm"].AsNumbers();
   if (c.checkerboard_depths_mm.empty()) rn["checkerboard_depths_mm"].Fail("need at least 1 depth");
@@ -331,8 +380,17 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
   // The true endoscope (what the console screens show and the renderer draws).
   const StereoRig rig = LoadStereoRig(ConfigNode::LoadFile(sc + "/endoscope/stereo_default.yaml"));
   const Gaze3dConfig g3 = Gaze3dConfig::LoadFile(sc + "/gaze3d/default.yaml");
-  const sim::ParticipantPopulation pop = sim::ParticipantPopulation::FromConfig(
+  sim::ParticipantPopulation pop = sim::ParticipantPopulation::FromConfig(
       ConfigNode::LoadFile(sc + "/gaze3d/participants.yaml"));
+  // Depth-perception condition: "perfect" removes the participants' depth-perception error
+  // (bias and per-target scatter) and nothing else; same seeds, so the runs are paired.
+  if (o.depth_perception == "perfect") {
+    pop.depth_bias_sd_mm = 0;
+    pop.depth_scatter_sd_mm = 0;
+  } else if (o.depth_perception != "population") {
+    throw std::invalid_argument("--depth-perception must be population or perfect, got '" +
+                                o.depth_perception + "'");
+  }
   Gaze3dStudyConfig cfg =
       Gaze3dStudyConfig::FromConfig(ConfigNode::LoadFile(sc + "/gaze3d/study.yaml"));
   if (o.samples_per_target > 0) cfg.samples_per_target = o.samples_per_target;
@@ -348,6 +406,20 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
   const ConfigNode det_root = ConfigNode::LoadFile(sc + "/" + cfg.tip_detector);
   const ToolTipDetectorParams detector =
       ToolTipDetectorParams::FromConfig(det_root["tool_tip_detector"]);
+  const ToolJointLocalizerParams joint_params = ToolJointLocalizerParams::FromConfig(
+      ConfigNode::LoadFile(sc + "/" + cfg.joint_localizer)["tool_joint_localizer"]);
+  if (!o.tip_localisation.empty()) {
+    const auto t = ParseTipLocalisation(o.tip_localisation);
+    if (!t)
+      throw std::invalid_argument(
+          "--tip-localisation must be bead, marker_free or annotator, got '" + o.tip_localisation +
+          "'");
+    cfg.tip_localisation = *t;
+  }
+  if (!o.all_hand_eye_conditions) cfg.hand_eye_conditions = {cfg.tip_localisation};
+  if (std::find(cfg.hand_eye_conditions.begin(), cfg.hand_eye_conditions.end(),
+                cfg.tip_localisation) == cfg.hand_eye_conditions.end())
+    cfg.hand_eye_conditions.push_back(cfg.tip_localisation);
   // Both arms carry instruments with the same wrist (thesis: large needle driver on PSM 1,
   // pro-grasp on PSM 2); one kinematic file serves.
   const sim::PsmKinematics psm =
@@ -358,6 +430,8 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
   r.seed = o.seed;
   r.accurate_depth_perception_max_mm = cfg.accurate_depth_perception_max_mm;
   r.calibration_tool_source = cfg.calibration_tool_source;
+  r.tip_localisation = ToString(cfg.tip_localisation);
+  r.depth_perception = o.depth_perception;
   std::string why;
   auto view =
       RenderedEndoscope::Create(sc + "/" + cfg.endoscope_scene, rig, cfg.image_noise_dn, &why);
@@ -373,11 +447,21 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
   const StereoRig& rig_cal = cal->result.rig;
 
   // Seeds: one stream per purpose, derived from the study seed.
+  // Each condition draws its own positions from the same seed per arm (the joint conditions
+  // share theirs: the annotator clicks on the same poses the marker-free localiser sees).
   Eigen::Isometry3d T_est[2];
-  for (int a = 0; a < 2; ++a) {
-    r.hand_eye[a] = RunHandEye(*view, rig_cal, psm, cfg.T_endoscope_from_psm[a], cfg, detector,
-                               o.seed * 7919u + 11u * a, &T_est[a]);
-    r.renders += r.hand_eye[a].renders;
+  for (TipLocalisation cond : cfg.hand_eye_conditions) {
+    for (int a = 0; a < 2; ++a) {
+      Eigen::Isometry3d T;
+      HandEyeFigure f = RunHandEye(*view, rig_cal, psm, cfg.T_endoscope_from_psm[a], cfg, detector,
+                                   joint_params, cond, o.seed * 7919u + 11u * a, &T);
+      r.renders += f.renders;
+      if (cond == cfg.tip_localisation) {
+        r.hand_eye[a] = f;
+        T_est[a] = T;
+      }
+      r.hand_eye_conditions[ToString(cond)].push_back(f);
+    }
   }
   // Maps a true endoscope-frame point to where the tracker believes it is through arm a.
   Eigen::Isometry3d T_est_from_true[2];
@@ -428,8 +512,8 @@ Gaze3dStudyResult RunGaze3dStudyInMemory(const Gaze3dStudyOptions& o) {
 
     // Depth-perception test (4.6): plate end at each depth; PSM 1 placed at the perceived
     // depth (participant bias + scatter along the line of sight) with a lateral hand error.
-    std::normal_distribution<double> scatter(0.0, pop.depth_scatter_sd_mm),
-        lateral(0.0, cfg.depth_test_lateral_sd_mm);
+    std::normal_distribution<double> scatter(0.0, std::max(1e-12, pop.depth_scatter_sd_mm)),
+        lateral(0.0, std::max(1e-12, cfg.depth_test_lateral_sd_mm));
     double depth_sum = 0, bias_sum = 0;
     for (double z : cfg.depth_test_depths_mm) {
       const Eigen::Vector3d plate(cfg.depth_test_lateral_offset_mm, 0.0, z);

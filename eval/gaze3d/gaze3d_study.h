@@ -37,6 +37,15 @@ struct Gaze3dStudyConfig {
   int hand_eye_positions = 30;
   int hand_eye_max_renders = 200;  // per arm; poses whose tip is not found are redrawn
   double hand_eye_min_depth_mm = 60, hand_eye_max_depth_mm = 120;
+  // Tip-localisation conditions of the hand-eye (rendered_tool_views.h TipLocalisation): every
+  // one listed is run and reported; `tip_localisation` is the one whose transforms the rest of
+  // the study (the depth test) uses.
+  std::vector<TipLocalisation> hand_eye_conditions{TipLocalisation::kBead};
+  TipLocalisation tip_localisation = TipLocalisation::kBead;
+  double annotator_sd_px = 2.0;
+  // Jaws vs line of sight for the joint conditions (the operator shows the wrist sideways).
+  double joint_min_view_angle_deg = 60, joint_max_view_angle_deg = 125;
+  double hand_eye_huber_px = 2.0;  // robust loss of the image-space refinement
   Eigen::Isometry3d T_endoscope_from_psm[2] = {Eigen::Isometry3d::Identity(),
                                                Eigen::Isometry3d::Identity()};  // PSM 1, 2 (truth)
   std::vector<double> depth_test_depths_mm{90, 75, 60};
@@ -45,6 +54,7 @@ struct Gaze3dStudyConfig {
   // Rendering (study.yaml `rendering`).
   std::string endoscope_scene = "endoscope/default.yaml";  // relative to the scenes folder
   std::string tip_detector = "tracker/tool_tip_detector.yaml";
+  std::string joint_localizer = "tracker/tool_joint_localizer.yaml";
   double image_noise_dn = 2.0;
   std::vector<double> checkerboard_depths_mm{100, 115, 130, 145, 160};
   // Where the tracker's tool position during the 3D calibration comes from: "images" (tip
@@ -70,6 +80,13 @@ struct Gaze3dStudyOptions {
   int hand_eye_positions = 0;
   int checkerboard_depths = 0;
   std::string calibration_tool_source;  // non-empty overrides study.yaml (images | hand_eye)
+  // Non-empty overrides study.yaml's hand_eye.tip_localisation (bead | marker_free |
+  // annotator); that condition is then also run if not listed.
+  std::string tip_localisation;
+  // Participants' depth perception: "population" (scenes/gaze3d/participants.yaml) or
+  // "perfect" (depth_bias_sd_mm and depth_scatter_sd_mm set to 0, all else unchanged).
+  std::string depth_perception = "population";
+  bool all_hand_eye_conditions = true;  // false: only tip_localisation's (quick runs)
 };
 
 /// Method keys: "one_step", "two_step" (thesis 3.6.5 / 3.6.4), "ray_map" (stronger
@@ -95,11 +112,14 @@ struct Gaze3dSampleRow {
 };
 
 struct HandEyeFigure {
+  std::string condition;  // tip localisation: bead | marker_free | annotator
   int positions = 0;
   int renders = 0;                // stereo pairs rendered (positions + tips not found)
   TipErrorSummary tip;            // the tip-localisation error it really had
   double transform_error_mm = 0;  // mean |T_est p - T_true p| over the 30 tool positions
-  double residual_mm = 0;         // thesis 4.5 figure: |triangulated tip - T_est p|
+  double max_transform_error_mm = 0;
+  double residual_mm = 0;               // thesis 4.5 figure: |triangulated tip - T_est p|
+  std::map<std::string, int> failures;  // per image, by reason (tips not found)
   double rms_reprojection_px = 0;
 };
 
@@ -115,7 +135,11 @@ struct Gaze3dStudyResult {
   std::vector<Gaze3dSampleRow> samples;
   /// [method][test] -> per-participant mean error over the test-board samples (mm).
   std::map<std::string, std::map<std::string, std::vector<double>>> per_participant_mm;
-  HandEyeFigure hand_eye[2];  // PSM 1, PSM 2
+  HandEyeFigure hand_eye[2];  // PSM 1, PSM 2, condition tip_localisation (used downstream)
+  /// Every hand-eye condition run: condition -> {PSM 1, PSM 2}.
+  std::map<std::string, std::vector<HandEyeFigure>> hand_eye_conditions;
+  std::string tip_localisation;  // condition of hand_eye[]
+  std::string depth_perception;  // population | perfect
   std::vector<DepthTestRow> depth_test;
   /// Keyed "<a>_gt_<b>" (see RunGaze3dStudyInMemory); nullopt when the test is undefined.
   std::map<std::string, std::optional<PairedTTest>> t_tests;

@@ -115,14 +115,17 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
   }
   {
     auto f = Open(out / "hand_eye.csv");
-    f << "psm,positions,renders,tip_rms_px,tip_max_px,tip_mean_mm,transform_error_mm,"
-         "residual_mm,rms_reprojection_px\n";
-    for (int a = 0; a < 2; ++a) {
-      const auto& h = r.hand_eye[a];
-      f << "psm" << a + 1 << ',' << h.positions << ',' << h.renders << ',' << h.tip.rms_px << ','
-        << h.tip.max_px << ',' << h.tip.mean_mm << ',' << h.transform_error_mm << ','
-        << h.residual_mm << ',' << h.rms_reprojection_px << '\n';
-    }
+    f << "condition,used,psm,positions,renders,tip_mean_px,tip_rms_px,tip_max_px,tip_mean_mm,"
+         "tip_max_mm,transform_error_mm,max_transform_error_mm,residual_mm,rms_reprojection_px\n";
+    for (const auto& [cond, arms] : r.hand_eye_conditions)
+      for (size_t a = 0; a < arms.size(); ++a) {
+        const auto& h = arms[a];
+        f << cond << ',' << (cond == r.tip_localisation ? 1 : 0) << ",psm" << a + 1 << ','
+          << h.positions << ',' << h.renders << ',' << h.tip.mean_px << ',' << h.tip.rms_px << ','
+          << h.tip.max_px << ',' << h.tip.mean_mm << ',' << h.tip.max_mm << ','
+          << h.transform_error_mm << ',' << h.max_transform_error_mm << ',' << h.residual_mm << ','
+          << h.rms_reprojection_px << '\n';
+      }
   }
   {
     auto f = Open(out / "conditions.csv");
@@ -173,11 +176,39 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
         {"residual_mm", h.residual_mm}, {"rms_reprojection_px", h.rms_reprojection_px}};
     j["tip_localisation"][fmt::format("hand_eye_psm{}", a + 1)] = TipJson(h.tip);
   }
+  j["hand_eye"]["condition"] = r.tip_localisation;
+  j["tip_localisation"]["hand_eye_condition"] = r.tip_localisation;
   j["tip_localisation"]["calibration_positions"] = TipJson(r.tip_calibration_positions);
+  j["tip_localisation"]["calibration_positions"]["condition"] = "bead";
   j["tip_localisation"]["what"] =
-      "bead located by core/calib/tool_tip_detector.h in the rendered stereo images: px = "
-      "|detected - true projection| per image point; mm = |triangulated with the calibrated rig "
-      "- true position|";
+      "tool point located in the rendered stereo images (bead: core/calib/tool_tip_detector.h, "
+      "bead centre; marker_free: core/calib/tool_joint_localizer.h, distal joint; annotator: "
+      "the joint's true projection plus isotropic Gaussian click noise): px = |located - true "
+      "projection| per image point; mm = |triangulated with the calibrated rig - true position|";
+  // Every hand-eye condition: tip-localisation error and the transform error per PSM, and
+  // whether the goal (transform error <= 0.5 mm) holds for both arms.
+  for (const auto& [cond, arms] : r.hand_eye_conditions) {
+    json& jc = j["hand_eye_conditions"][cond];
+    bool goal = true;
+    for (size_t a = 0; a < arms.size(); ++a) {
+      const auto& h = arms[a];
+      json failures = json::object();
+      for (const auto& [why, n] : h.failures) failures[why] = n;
+      jc[fmt::format("psm{}", a + 1)] = {{"positions", h.positions},
+                                         {"renders", h.renders},
+                                         {"tip", TipJson(h.tip)},
+                                         {"failures_per_image", failures},
+                                         {"transform_error_mm", h.transform_error_mm},
+                                         {"max_transform_error_mm", h.max_transform_error_mm},
+                                         {"residual_mm", h.residual_mm},
+                                         {"rms_reprojection_px", h.rms_reprojection_px}};
+      goal = goal && h.transform_error_mm <= 0.5;
+    }
+    jc["transform_error_le_0_5_mm"] = goal;
+    j["tip_localisation"]["conditions"][cond] = {{"psm1", TipJson(arms[0].tip)},
+                                                 {"psm2", TipJson(arms[1].tip)}};
+  }
+  j["depth_perception"] = r.depth_perception;
   j["calibration_tool_source"] = r.calibration_tool_source;
   j["calibration_targets_skipped"] = r.calibration_targets_skipped;
   j["renders"] = r.renders;
@@ -313,24 +344,34 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
                                : "undefined";
     h << "<tr><td>" << name << "</td><td>" << ours << "</td><td>" << thesis << "</td></tr>";
   }
-  h << "</table><h2>Hand-eye calibration (4.5)</h2><table><tr><th>PSM</th><th>positions</th><th>"
-       "tip error rms (px)</th><th>transform error (mm)</th><th>residual to triangulated tips (mm)"
-       "</th><th>thesis (mm)</th></tr>";
-  for (int a = 0; a < 2; ++a)
-    h << fmt::format(
-        "<tr><td>PSM {}</td><td>{}</td><td>{:.3f}</td><td>{:.3f}</td><td>{:.3f}</td>"
-        "<td>{:.2f}</td></tr>",
-        a + 1, r.hand_eye[a].positions, r.hand_eye[a].tip.rms_px, r.hand_eye[a].transform_error_mm,
-        r.hand_eye[a].residual_mm, a == 0 ? 1.85 : 2.05);
+  h << "</table><h2>Hand-eye calibration (4.5)</h2><p>Per tip-localisation condition (bead: "
+       "green bead, core/calib/tool_tip_detector.h; marker_free: distal joint located without a "
+       "marker, core/calib/tool_joint_localizer.h, tool in front of tissue; annotator: the "
+       "joint clicked by hand, true projection plus Gaussian click noise). The study uses "
+    << r.tip_localisation
+    << ".</p><table><tr><th>condition</th><th>PSM</th><th>positions / renders</th><th>"
+       "tip error mean / rms (px)</th><th>transform error mean / max (mm)</th><th>residual to "
+       "triangulated tips (mm)</th><th>thesis (mm)</th></tr>";
+  for (const auto& [cond, arms] : r.hand_eye_conditions)
+    for (size_t a = 0; a < arms.size(); ++a)
+      h << fmt::format(
+          "<tr><td>{}</td><td>PSM {}</td><td>{} / {}</td><td>{:.3f} / {:.3f}</td><td>{:.3f} / "
+          "{:.3f}</td><td>{:.3f}</td><td>{:.2f}</td></tr>",
+          cond, a + 1, arms[a].positions, arms[a].renders, arms[a].tip.mean_px, arms[a].tip.rms_px,
+          arms[a].transform_error_mm, arms[a].max_transform_error_mm, arms[a].residual_mm,
+          a == 0 ? 1.85 : 2.05);
   h << "</table><p>The thesis figure is the residual to the triangulated tips; the transform "
-       "error is against the true transform. Tips are located automatically in rendered images "
+       "error is against the true transform. "
     << fmt::format("({}, {} stereo pairs rendered in all).</p>", r.gl_renderer, r.renders)
-    << "<h2>Tip localisation in the rendered images</h2><p>Green bead on the jaw tip, "
-       "core/calib/tool_tip_detector.h; px against the renderer's true projection, mm after "
-       "triangulation with the calibrated endoscope against the true position.</p><table><tr>"
+    << "<h2>Tip localisation in the rendered images</h2><p>px against the renderer's true "
+       "projection, mm after triangulation with the calibrated endoscope against the true "
+       "position.</p><table><tr>"
        "<th>where</th><th>found</th><th>mean px</th><th>rms px</th><th>max px</th><th>mean mm"
-       "</th><th>max mm</th><th>mean depth error mm</th></tr>"
-    << TipRow("hand-eye PSM 1", r.hand_eye[0].tip) << TipRow("hand-eye PSM 2", r.hand_eye[1].tip)
+       "</th><th>max mm</th><th>mean depth error mm</th></tr>";
+  for (const auto& [cond, arms] : r.hand_eye_conditions)
+    for (size_t a = 0; a < arms.size(); ++a)
+      h << TipRow(fmt::format("hand-eye PSM {} ({})", a + 1, cond), arms[a].tip);
+  h << TipRow("3D calibration positions (bead)", r.tip_calibration_positions)
     << TipRow("3D calibration positions", r.tip_calibration_positions)
     << fmt::format(
            "</table><p>3D calibration tool positions from: {}; {} calibration targets left out "

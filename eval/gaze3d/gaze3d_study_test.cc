@@ -45,6 +45,9 @@ class Gaze3dStudyRun : public ::testing::Test {
     o.out_dir = dir_->string();
     o.samples_per_target = 12;
     o.checkerboard_depths = 3;  // 18 rendered calibration views instead of 30 (test time)
+    // Only the hand-eye condition the study uses (marker_free, study.yaml) is run here (test
+    // time); the bead and the joint localiser are tested in rendered_tool_*_test.cc.
+    o.all_hand_eye_conditions = false;
     o.plots = std::system("gnuplot --version > /dev/null 2>&1") == 0;
     plots_ = o.plots;
     rc_ = RunGaze3dStudy(o);
@@ -100,6 +103,9 @@ TEST_F(Gaze3dStudyRun, WritesEveryFileAndKey) {
     // Goal of issue 5: hand-eye <= 0.5 mm with the tips located in rendered images.
     EXPECT_LT(j["hand_eye"][p]["transform_error_mm"].get<double>(), 0.5);
     const auto& tip = j["tip_localisation"]["hand_eye_" + p];
+    const auto& hc = j["hand_eye_conditions"]["marker_free"][p];
+    EXPECT_EQ(hc["positions"], 30);
+    EXPECT_EQ(hc["transform_error_mm"], j["hand_eye"][p]["transform_error_mm"]);
     EXPECT_GE(tip["found"].get<int>(), 30);
     EXPECT_GT(tip["rms_px"].get<double>(), 0.0);  // a measured error, not an assumed one
     EXPECT_LT(tip["rms_px"].get<double>(), 0.5);
@@ -111,6 +117,9 @@ TEST_F(Gaze3dStudyRun, WritesEveryFileAndKey) {
   EXPECT_TRUE(j["depth_test"].contains("sd_mm"));
   EXPECT_TRUE(j["tip_localisation"].contains("calibration_positions"));
   EXPECT_EQ(j["calibration_tool_source"], "images");
+  EXPECT_EQ(j["hand_eye"]["condition"], "marker_free");
+  EXPECT_EQ(j["depth_perception"], "population");
+  EXPECT_TRUE(j["hand_eye_conditions"]["marker_free"].contains("transform_error_le_0_5_mm"));
   // 3 checkerboard depths x 6 placements rendered; every board found.
   EXPECT_EQ(j["endoscope_calibration"]["views_used"].get<int>(), 18);
   EXPECT_EQ(j["endoscope_calibration"]["views_skipped"].get<int>(), 0);
@@ -200,6 +209,7 @@ TEST(Gaze3dStudy, SameSeedSameResult) {
   o.checkerboard_depths = 1;
   o.hand_eye_positions = 6;
   o.calibration_tool_source = "hand_eye";
+  o.all_hand_eye_conditions = false;
   const auto a = RunGaze3dStudyInMemory(o), b = RunGaze3dStudyInMemory(o);
   ASSERT_EQ(a.samples.size(), b.samples.size());
   for (size_t i = 0; i < a.samples.size(); ++i)

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -14,11 +15,32 @@
 namespace purkinje::eval {
 namespace {
 
-const char kTool[] = "tool", kBead[] = "tip_bead", kBoard[] = "test_board", kChecker[] = "checker";
+const char kTool[] = "tool", kBead[] = "tip_bead", kBoard[] = "test_board", kChecker[] = "checker",
+           kTissue[] = "tissue";
 
 }  // namespace
 
 Eigen::Vector3d TipBeadInTipFrame() { return {0.0, 0.0, sim::kTipMarkerRadiusMm}; }
+Eigen::Vector3d DistalJointInTipFrame() { return {0.0, 0.0, -10.0}; }
+
+const char* ToString(TipLocalisation t) {
+  switch (t) {
+    case TipLocalisation::kBead:
+      return "bead";
+    case TipLocalisation::kMarkerFree:
+      return "marker_free";
+    case TipLocalisation::kAnnotator:
+      return "annotator";
+  }
+  return "unknown";
+}
+
+std::optional<TipLocalisation> ParseTipLocalisation(const std::string& s) {
+  for (TipLocalisation t :
+       {TipLocalisation::kBead, TipLocalisation::kMarkerFree, TipLocalisation::kAnnotator})
+    if (s == ToString(t)) return t;
+  return std::nullopt;
+}
 
 Eigen::Isometry3d ToolPoseTowards(const Eigen::Vector3d& p_bead, const Eigen::Vector3d& rcm) {
   const Eigen::Vector3d shaft = (p_bead - rcm).normalized();
@@ -100,6 +122,7 @@ std::unique_ptr<RenderedEndoscope> RenderedEndoscope::Create(const std::string& 
   scene.objects.push_back({kBead, (dir / "tip_marker.obj").string(), I, false});
   scene.objects.push_back({kBoard, (dir / "test_board_2.obj").string(), I, false});
   scene.objects.push_back({kChecker, (dir / "checkerboard.obj").string(), I, false});
+  scene.objects.push_back({kTissue, (dir / "tissue.obj").string(), I, false});
   auto created = sim::SceneRenderer::Create(scene);
   if (!std::holds_alternative<std::unique_ptr<sim::SceneRenderer>>(created)) {
     if (error) *error = std::get<std::string>(created);
@@ -115,6 +138,15 @@ std::unique_ptr<RenderedEndoscope> RenderedEndoscope::Create(const std::string& 
   v->T_endoscope_from_board.linear() =
       Eigen::AngleAxisd(M_PI - 0.35, Eigen::Vector3d::UnitX()).toRotationMatrix();
   v->T_endoscope_from_board.translation() = Eigen::Vector3d(2.5, 0, 140);
+  // Tissue: 160 mm deep at the centre, tilted 10 deg about x and 6 deg about y, so the nearest
+  // visible point (relief included) is ~140 mm deep, behind every tool position (<= 130 mm).
+  v->T_endoscope_from_tissue = Eigen::Isometry3d::Identity();
+  v->T_endoscope_from_tissue.linear() =
+      (Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(-6 * M_PI / 180, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()))
+          .toRotationMatrix();
+  v->T_endoscope_from_tissue.translation() = Eigen::Vector3d(2.5, 0, 160);
   return v;
 }
 
@@ -133,7 +165,14 @@ void RenderedEndoscope::AddNoise(sim::StereoFrame* f, std::mt19937& rng) const {
 
 sim::StereoFrame RenderedEndoscope::RenderTool(const Eigen::Isometry3d& T_endoscope_from_tip,
                                                bool with_board, std::mt19937& rng) {
-  sim::StereoFrame f = RenderToolClean(T_endoscope_from_tip, with_board);
+  ToolSceneOptions scene;
+  scene.board = with_board;
+  return RenderTool(T_endoscope_from_tip, scene, rng);
+}
+
+sim::StereoFrame RenderedEndoscope::RenderTool(const Eigen::Isometry3d& T_endoscope_from_tip,
+                                               const ToolSceneOptions& scene, std::mt19937& rng) {
+  sim::StereoFrame f = RenderToolClean(T_endoscope_from_tip, scene);
   AddNoise(&f, rng);
   return f;
 }
@@ -149,14 +188,25 @@ sim::StereoFrame RenderedEndoscope::WithNoise(const sim::StereoFrame& clean,
 
 sim::StereoFrame RenderedEndoscope::RenderToolClean(const Eigen::Isometry3d& T_endoscope_from_tip,
                                                     bool with_board) {
+  ToolSceneOptions scene;
+  scene.board = with_board;
+  return RenderToolClean(T_endoscope_from_tip, scene);
+}
+
+sim::StereoFrame RenderedEndoscope::RenderToolClean(const Eigen::Isometry3d& T_endoscope_from_tip,
+                                                    const ToolSceneOptions& scene) {
   // The tool mesh's frame is the jaw joint, 10 mm behind the tip (endoscope_assets.h).
-  const Eigen::Isometry3d T_tip_from_jaw(Eigen::Translation3d(0, 0, -10.0));
-  renderer_->ShowOnly(with_board ? std::vector<std::string>{kTool, kBead, kBoard}
-                                 : std::vector<std::string>{kTool, kBead});
+  const Eigen::Isometry3d T_tip_from_jaw{Eigen::Translation3d(DistalJointInTipFrame())};
+  std::vector<std::string> shown{kTool};
+  if (scene.bead) shown.push_back(kBead);
+  if (scene.board) shown.push_back(kBoard);
+  if (scene.tissue) shown.push_back(kTissue);
+  renderer_->ShowOnly(shown);
   renderer_->SetPose(kTool, T_world_from_endoscope_ * T_endoscope_from_tip * T_tip_from_jaw);
   renderer_->SetPose(kBead, T_world_from_endoscope_ * T_endoscope_from_tip *
                                 Eigen::Translation3d(TipBeadInTipFrame()));
-  if (with_board) renderer_->SetPose(kBoard, T_world_from_endoscope_ * T_endoscope_from_board);
+  renderer_->SetPose(kBoard, T_world_from_endoscope_ * T_endoscope_from_board);
+  renderer_->SetPose(kTissue, T_world_from_endoscope_ * T_endoscope_from_tissue);
   return renderer_->Render();
 }
 
@@ -187,6 +237,60 @@ TipObservation LocateTip(const RenderedEndoscope& view, const sim::StereoFrame& 
   o.found = true;
   o.uv_left_px = l->uv_px;
   o.uv_right_px = r->uv_px;
+  const auto tri = TriangulatePoint(calibrated, o.uv_left_px, o.uv_right_px);
+  if (tri) o.p_triangulated_mm = tri->p_endoscope_mm;
+  return o;
+}
+
+TipObservation LocateJoint(const RenderedEndoscope& view, const sim::StereoFrame& frame,
+                           const Eigen::Vector3d& p_joint, const ToolJointLocalizerParams& params,
+                           const StereoRig& calibrated) {
+  TipObservation o;
+  o.p_truth_mm = p_joint;
+  const sim::StereoProjection t = view.Truth(p_joint);
+  if (t.left_px) o.truth_left_px = *t.left_px;
+  if (t.right_px) o.truth_right_px = *t.right_px;
+  const auto l = LocateToolJoint(frame.left_bgr, calibrated.left, params, &o.joint_failure_left);
+  const auto r = LocateToolJoint(frame.right_bgr, calibrated.right, params, &o.joint_failure_right);
+  if (!l || !r) return o;
+  o.found = true;
+  o.uv_left_px = l->uv_px;
+  o.uv_right_px = r->uv_px;
+  const auto tri = TriangulatePoint(calibrated, o.uv_left_px, o.uv_right_px);
+  if (tri) o.p_triangulated_mm = tri->p_endoscope_mm;
+  return o;
+}
+
+TipObservation AnnotateJoint(const RenderedEndoscope& view, const sim::StereoFrame* frame,
+                             const Eigen::Vector3d& p_joint, double sd_px,
+                             const StereoRig& calibrated, std::mt19937& rng,
+                             double visible_tolerance_mm) {
+  TipObservation o;
+  o.p_truth_mm = p_joint;
+  const sim::StereoProjection t = view.Truth(p_joint);
+  std::normal_distribution<double> click(0.0, sd_px);
+  // Always draw the four numbers, so one hidden view does not shift the later clicks.
+  const Eigen::Vector2d nl(click(rng), click(rng)), nr(click(rng), click(rng));
+  if (!t.left_px || !t.right_px) return o;
+  o.truth_left_px = *t.left_px;
+  o.truth_right_px = *t.right_px;
+  const Eigen::Vector3d p_right =
+      view.endoscope().R_right_from_left * p_joint + view.endoscope().t_right_from_left_mm;
+  auto visible = [&](const cv::Mat& depth, const Eigen::Vector2d& uv, double z) {
+    const int x = static_cast<int>(std::lround(uv.x())), y = static_cast<int>(std::lround(uv.y()));
+    if (x < 0 || y < 0 || x >= depth.cols || y >= depth.rows) return false;
+    const float d = depth.at<float>(y, x);
+    return d > 0 && d > z - visible_tolerance_mm;
+  };
+  const CameraIntrinsics& L = view.endoscope().left;
+  const CameraIntrinsics& R = view.endoscope().right;
+  if (!L.Contains(o.truth_left_px) || !R.Contains(o.truth_right_px)) return o;
+  if (frame && (!visible(frame->left_depth_mm, o.truth_left_px, p_joint.z()) ||
+                !visible(frame->right_depth_mm, o.truth_right_px, p_right.z())))
+    return o;
+  o.found = true;
+  o.uv_left_px = o.truth_left_px + nl;
+  o.uv_right_px = o.truth_right_px + nr;
   const auto tri = TriangulatePoint(calibrated, o.uv_left_px, o.uv_right_px);
   if (tri) o.p_triangulated_mm = tri->p_endoscope_mm;
   return o;
@@ -234,17 +338,24 @@ std::optional<RenderedHandEyeResult> RunRenderedHandEye(
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> yaw(-0.5, 0.5), pitch(-0.5, 0.5), ins(80, 200),
       roll(-M_PI, M_PI), wrist(-opt.wrist_range_rad, opt.wrist_range_rad);
-  const double max_cos_away = std::cos(opt.min_jaw_view_angle_deg * M_PI / 180);
-  std::vector<HandEyeObservation> obs;
-  std::vector<TipObservation> tips;
   RenderedHandEyeResult out;
+  const double max_cos_away = std::cos(opt.min_jaw_view_angle_deg * M_PI / 180);
+  const double min_cos_towards = std::cos(opt.max_jaw_view_angle_deg * M_PI / 180);
+  const bool joint_point = opt.localisation != TipLocalisation::kBead;
+  const Eigen::Vector3d point_in_tip = joint_point ? DistalJointInTipFrame() : TipBeadInTipFrame();
+  ToolSceneOptions scene;
+  scene.bead = !joint_point;
+  scene.tissue = joint_point;
+  std::mt19937 click_rng(seed * 2654435761u + 97u);
+  std::vector<HandEyeObservation> obs;
+  std::vector<TipObservation>& tips = out.observations;
   const sim::StereoEndoscope& e = view.endoscope();
   auto inside = [](const std::optional<Eigen::Vector2d>& uv, const CameraIntrinsics& c) {
     const double m = 8;  // the bead's radius in px plus a margin
     return uv && uv->x() > m && uv->y() > m && uv->x() < c.width_px - 1 - m &&
            uv->y() < c.height_px - 1 - m;
   };
-  for (int tries = 0; static_cast<int>(obs.size()) < opt.positions && tries < 100000 &&
+  for (int tries = 0; static_cast<int>(obs.size()) < opt.positions && tries < 200000 &&
                       out.renders < opt.max_renders;
        ++tries) {
     sim::PsmJoints q;
@@ -256,16 +367,50 @@ std::optional<RenderedHandEyeResult> RunRenderedHandEye(
     q.wrist_yaw_rad = wrist(rng);
     if (!psm.WithinLimits(q)) continue;
     const Eigen::Isometry3d T_psm_from_tip = psm.RcmFromTip(q);
-    const Eigen::Vector3d p_psm = T_psm_from_tip * TipBeadInTipFrame();
+    const Eigen::Vector3d p_psm = T_psm_from_tip * point_in_tip;
     const Eigen::Vector3d p_endo = T_true * p_psm;
     if (p_endo.z() < opt.min_depth_mm || p_endo.z() > opt.max_depth_mm) continue;
     const sim::StereoProjection pr = e.ProjectEndoscope(p_endo);
     if (!inside(pr.left_px, e.left) || !inside(pr.right_px, e.right)) continue;
     const Eigen::Vector3d jaws = (T_true * T_psm_from_tip).linear().col(2);
-    if (jaws.dot(p_endo.normalized()) > max_cos_away) continue;  // pointing away
-    const sim::StereoFrame frame = view.RenderTool(T_true * T_psm_from_tip, false, rng);
+    const double c = jaws.dot(p_endo.normalized());
+    if (c > max_cos_away || c < min_cos_towards) continue;  // pointing away / at the endoscope
+    if (joint_point) {
+      // The operator holds the wrist in view: the shaft's end and a length of shaft behind it
+      // inside both images (the joint point alone being in view is not enough to see it).
+      bool in_view = true;
+      for (double z : {-10.0 - opt.shaft_in_view_mm, -19.0}) {
+        const sim::StereoProjection ps =
+            e.ProjectEndoscope(T_true * T_psm_from_tip * Eigen::Vector3d(0, 0, z));
+        in_view = in_view && inside(ps.left_px, e.left) && inside(ps.right_px, e.right);
+      }
+      if (!in_view) continue;
+    }
+    if (opt.localisation == TipLocalisation::kAnnotator) {
+      // Clicks need no image: the joint is visible in these poses (jaws sideways, nothing in
+      // front of the tool), so the click model is applied to the true projection directly.
+      tips.push_back(AnnotateJoint(view, nullptr, p_endo, opt.annotator_sd_px, rig, click_rng));
+      if (!tips.back().found) continue;
+      HandEyeObservation o;
+      o.p_psm_mm = p_psm;
+      o.uv_left_px = tips.back().uv_left_px;
+      o.uv_right_px = tips.back().uv_right_px;
+      obs.push_back(o);
+      continue;
+    }
+    const sim::StereoFrame frame = view.RenderTool(T_true * T_psm_from_tip, scene, rng);
     ++out.renders;
-    tips.push_back(LocateTip(view, frame, p_endo, detector, rig));
+    switch (opt.localisation) {
+      case TipLocalisation::kBead:
+        tips.push_back(LocateTip(view, frame, p_endo, detector, rig));
+        break;
+      case TipLocalisation::kMarkerFree:
+        tips.push_back(LocateJoint(view, frame, p_endo, opt.joint, rig));
+        break;
+      case TipLocalisation::kAnnotator:
+        tips.push_back(AnnotateJoint(view, &frame, p_endo, opt.annotator_sd_px, rig, click_rng));
+        break;
+    }
     if (!tips.back().found) continue;
     HandEyeObservation o;
     o.p_psm_mm = p_psm;
@@ -275,21 +420,33 @@ std::optional<RenderedHandEyeResult> RunRenderedHandEye(
   }
   out.tip = SummariseTipErrors(tips);
   if (static_cast<int>(obs.size()) < opt.positions) {
+    std::map<std::string, int> reasons;
+    for (const auto& t : tips) {
+      if (t.found) continue;
+      for (auto f : {t.joint_failure_left, t.joint_failure_right})
+        if (f != ToolJointFailure::kNone) ++reasons[ToString(f)];
+      for (auto f : {t.failure_left, t.failure_right})
+        if (f != ToolTipFailure::kNone) ++reasons[ToString(f)];
+    }
+    std::string list;
+    for (const auto& [why, n] : reasons) list += " " + why + " x" + std::to_string(n);
     if (error)
-      *error = "tip found at only " + std::to_string(obs.size()) + " of " +
-               std::to_string(out.renders) + " rendered positions (need " +
+      *error = "failures per image:" + list + "; tip found at only " + std::to_string(obs.size()) +
+               " of " + std::to_string(out.renders) + " rendered positions (need " +
                std::to_string(opt.positions) + ")";
     return std::nullopt;
   }
-  const auto fit = CalibrateHandEye(rig, obs);
+  const auto fit = CalibrateHandEye(rig, obs, opt.fit);
   if (!fit) {
     if (error) *error = "hand-eye fit failed (degenerate positions)";
     return std::nullopt;
   }
   out.fit = *fit;
-  for (const auto& o : obs)
-    out.transform_error_mm +=
-        (fit->T_endoscope_from_psm * o.p_psm_mm - T_true * o.p_psm_mm).norm() / obs.size();
+  for (const auto& o : obs) {
+    const double err = (fit->T_endoscope_from_psm * o.p_psm_mm - T_true * o.p_psm_mm).norm();
+    out.transform_error_mm += err / obs.size();
+    out.max_transform_error_mm = std::max(out.max_transform_error_mm, err);
+  }
   return out;
 }
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/calib/hand_eye_calibration.h"
+#include "core/calib/tool_joint_localizer.h"
 #include "core/calib/tool_tip_detector.h"
 #include "core/stereo/stereo_calibration.h"
 #include "core/stereo/stereo_rig.h"
@@ -29,6 +30,29 @@ namespace purkinje::eval {
 
 /// The bead centre in the tip frame (mm).
 Eigen::Vector3d TipBeadInTipFrame();
+/// The distal joint (wrist-yaw joint, "the last joint on the distal end" of 3.6.3; the tool
+/// mesh's jaw joint) in the tip frame: (0, 0, -10) mm (eq 4.2).
+Eigen::Vector3d DistalJointInTipFrame();
+
+/// How the tool point is located in the images (the hand-eye's tip-localisation condition):
+///  - kBead: the green bead on the tip, core/calib/tool_tip_detector.h (tool point: the bead
+///    centre); no tissue behind the tool.
+///  - kMarkerFree: the distal joint by core/calib/tool_joint_localizer.h, tool in front of
+///    the tissue background, no bead (tool point: the distal joint).
+///  - kAnnotator: the thesis' condition, the joint clicked by hand: its true projection plus
+///    seeded isotropic Gaussian noise (annotator_sd_px per axis), only where the joint is
+///    visible (not behind another surface in the renderer's depth map).
+enum class TipLocalisation { kBead, kMarkerFree, kAnnotator };
+const char* ToString(TipLocalisation t);
+/// "bead" | "marker_free" | "annotator"; nullopt otherwise.
+std::optional<TipLocalisation> ParseTipLocalisation(const std::string& s);
+
+/// What RenderTool draws besides the tool.
+struct ToolSceneOptions {
+  bool bead = true;     // the green tip bead
+  bool board = false;   // the test board behind (figure 5.3 views)
+  bool tissue = false;  // the tissue background (assets/endoscope/tissue)
+};
 
 /// A tip pose that puts the bead centre at `p_bead_endoscope_mm` with the jaws shown sideways
 /// to the endoscope, as an operator presents the tip: the wrist bends the jaws (tip frame z)
@@ -56,10 +80,14 @@ class RenderedEndoscope {
   /// Tool alone (and the test board behind it when `with_board`), noise from `rng`.
   sim::StereoFrame RenderTool(const Eigen::Isometry3d& T_endoscope_from_tip, bool with_board,
                               std::mt19937& rng);
+  sim::StereoFrame RenderTool(const Eigen::Isometry3d& T_endoscope_from_tip,
+                              const ToolSceneOptions& scene, std::mt19937& rng);
   /// The same without noise (deterministic), and a noisy copy of such a frame: the renderer's
   /// output depends only on the pose, so a pose seen again (the preset trajectory of every
   /// participant's automated test) is rendered once and gets fresh noise each time.
   sim::StereoFrame RenderToolClean(const Eigen::Isometry3d& T_endoscope_from_tip, bool with_board);
+  sim::StereoFrame RenderToolClean(const Eigen::Isometry3d& T_endoscope_from_tip,
+                                   const ToolSceneOptions& scene);
   sim::StereoFrame WithNoise(const sim::StereoFrame& clean, std::mt19937& rng) const;
   sim::StereoFrame RenderCheckerboard(const Eigen::Isometry3d& T_endoscope_from_board,
                                       std::mt19937& rng);
@@ -68,6 +96,8 @@ class RenderedEndoscope {
   const sim::StereoEndoscope& endoscope() const { return renderer_->endoscope(); }
   /// Pose of the board drawn behind the tool by RenderTool(with_board = true).
   Eigen::Isometry3d T_endoscope_from_board;
+  /// Pose of the tissue background: 160 mm deep, tilted, behind every tool position used.
+  Eigen::Isometry3d T_endoscope_from_tissue;
   std::string GlDescription() const { return renderer_->GlDescription(); }
 
  private:
@@ -80,8 +110,10 @@ class RenderedEndoscope {
 
 /// The tip located in one rendered stereo pair and compared with the truth.
 struct TipObservation {
-  bool found = false;  // bead detected in both images
+  bool found = false;  // tool point located in both images
   ToolTipFailure failure_left = ToolTipFailure::kNone, failure_right = ToolTipFailure::kNone;
+  ToolJointFailure joint_failure_left = ToolJointFailure::kNone,
+                   joint_failure_right = ToolJointFailure::kNone;  // kMarkerFree
   Eigen::Vector2d uv_left_px = Eigen::Vector2d::Zero(), uv_right_px = Eigen::Vector2d::Zero();
   Eigen::Vector2d truth_left_px = Eigen::Vector2d::Zero(), truth_right_px = Eigen::Vector2d::Zero();
   std::optional<Eigen::Vector3d> p_triangulated_mm;  // with the calibrated rig
@@ -101,6 +133,20 @@ struct TipErrorSummary {
 };
 TipErrorSummary SummariseTipErrors(const std::vector<TipObservation>& obs);
 
+/// The distal joint located marker-free in both images of `frame` (each with the tracker's
+/// calibrated intrinsics of that camera) and triangulated with `calibrated`; truth is the
+/// renderer's projection of `p_joint_endoscope_mm`.
+TipObservation LocateJoint(const RenderedEndoscope& view, const sim::StereoFrame& frame,
+                           const Eigen::Vector3d& p_joint_endoscope_mm,
+                           const ToolJointLocalizerParams& params, const StereoRig& calibrated);
+/// The annotator condition: the joint's true projection plus N(0, sd_px^2) per axis from
+/// `rng`; not found when it projects outside an image or, with a `frame`, is hidden (its
+/// depth map at the pixel is more than `visible_tolerance_mm` in front of the joint).
+TipObservation AnnotateJoint(const RenderedEndoscope& view, const sim::StereoFrame* frame,
+                             const Eigen::Vector3d& p_joint_endoscope_mm, double sd_px,
+                             const StereoRig& calibrated, std::mt19937& rng,
+                             double visible_tolerance_mm = 6.0);
+
 /// Hand-eye calibration of one PSM from rendered images (3.6.3).
 struct RenderedHandEyeOptions {
   int positions = 30;     // tool positions used
@@ -109,20 +155,33 @@ struct RenderedHandEyeOptions {
   // Jaws vs line of sight (90 = sideways, 180 = towards the endoscope): a tip pointing away
   // from the endoscope hides part of the bead behind the jaws, which biases its centroid.
   double min_jaw_view_angle_deg = 85;
+  double max_jaw_view_angle_deg = 180;
+  // Joint conditions: the shaft's end and this much shaft behind it (mm) inside both images.
+  double shaft_in_view_mm = 25;
   double wrist_range_rad = 1.3;  // wrist pitch / yaw drawn in +-this
+  // kAnnotator draws the same kind of poses but renders nothing (clicks on the true
+  // projection; the joint is visible in every such pose).
+  TipLocalisation localisation = TipLocalisation::kBead;
+  ToolJointLocalizerParams joint;  // kMarkerFree
+  double annotator_sd_px = 2.0;    // kAnnotator
+  HandEyeOptions fit;              // the hand-eye fit (robust loss scales)
 };
 struct RenderedHandEyeResult {
   HandEyeResult fit;              // with the tracker's rig
   int renders = 0;                // stereo pairs rendered
   TipErrorSummary tip;            // the localisation error it really had
   double transform_error_mm = 0;  // mean |T_est p - T_true p| over the used tool positions
+  double max_transform_error_mm = 0;
+  std::vector<TipObservation> observations;  // every rendered position, found or not
 };
 /// Random joint states (seeded) that put the tip bead `min..max_depth_mm` in front of the
 /// endoscope and inside both images (true projection, 8 px margin), with the jaws at least
 /// `min_jaw_view_angle_deg` from the line of sight (the operator shows the tip to the
 /// endoscope rather than pointing it away); each pose is rendered, the
 /// bead located in both images and the hand-eye fitted with `rig` (the tracker's, calibrated).
-/// The tool point is the bead centre, RcmFromTip(q) * TipBeadInTipFrame(). nullopt with
+/// The tool point is the bead centre, RcmFromTip(q) * TipBeadInTipFrame() (kBead), or the
+/// distal joint RcmFromTip(q) * DistalJointInTipFrame() (kMarkerFree, kAnnotator), which is
+/// also what the depth range and the view-angle limits apply to. nullopt with
 /// *error when fewer than `positions` tips are found within max_renders or the fit fails.
 std::optional<RenderedHandEyeResult> RunRenderedHandEye(
     RenderedEndoscope& view, const StereoRig& rig, const sim::PsmKinematics& psm,

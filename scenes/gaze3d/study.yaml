@@ -45,6 +45,22 @@ hand_eye:
   positions: 30
   max_renders: 120
   depth_range_mm: [60.0, 120.0]
+  # Tip-localisation conditions (eval/gaze3d/rendered_tool_views.h), each run and reported:
+  #  bead        - green bead on the jaw tip, core/calib/tool_tip_detector.h (a fiducial);
+  #  marker_free - the distal joint located in the images without a marker
+  #                (core/calib/tool_joint_localizer.h), tool in front of textured tissue;
+  #  annotator   - the thesis' condition: the joint clicked by hand, modelled as its true
+  #                projection plus isotropic Gaussian noise of annotator_sd_px per axis (ours:
+  #                2 px, mid of the 1-3 px a careful clicker achieves on a 720x576 frame).
+  # tip_localisation is the condition whose transforms the study uses (depth test).
+  conditions: [bead, marker_free, annotator]
+  tip_localisation: marker_free
+  annotator_sd_px: 2.0
+  # Joint conditions: the jaws shown roughly sideways to the endoscope (angle between the jaws
+  # and the line of sight), as an operator presents the wrist; outside this the clevis hides
+  # the shaft-to-wrist edge (towards the camera) or the wrist is foreshortened (away).
+  joint_view_angle_deg: [60.0, 125.0]
+  huber_px: 2.0                 # robust loss of the image-space hand-eye refinement
   # T_endoscope_from_psm of each arm (ours): endoscope above the RCMs, looking down at them.
   psm1: {rotation_x_rad: 3.14159265358979, rotation_y_rad: 0.35, translation_mm: [-40.0, 10.0, -40.0]}
   psm2: {rotation_x_rad: 3.14159265358979, rotation_y_rad: -0.35, translation_mm: [40.0, 10.0, -40.0]}
@@ -65,6 +81,7 @@ depth_test:
 rendering:
   endoscope_scene: endoscope/default.yaml
   tip_detector: tracker/tool_tip_detector.yaml
+  joint_localizer: tracker/tool_joint_localizer.yaml
   image_noise_dn: 2.0
   checkerboard_depths_mm: [100.0, 115.0, 130.0, 145.0, 160.0]
 

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <stdexcept>
 
 namespace purkinje::sim {
@@ -52,7 +55,10 @@ EndoscopeAsset NeedleDriver() {
   AddShaftAndWrist(a.mesh);
   a.mesh.UseMaterial(kMetal);
   for (double s : {1.0, -1.0}) AddJaw(a.mesh, -1.0, 10.0, 2.2, 0.6, s * 0.08, s * 1.9, s * 0.8);
-  a.landmarks = {{"jaw_joint", {0, 0, 0}}, {"tip", {0, 0, 10}}};  // eq 4.2
+  // shaft_end: centre of the black shaft's distal end face, where the metal wrist begins (the
+  // edge the marker-free localiser finds, scenes/tracker/tool_joint_localizer.yaml).
+  a.landmarks = {
+      {"jaw_joint", {0, 0, 0}}, {"tip", {0, 0, 10}}, {"shaft_end", {0, 0, -9}}};  // eq 4.2
   return a;
 }
 
@@ -222,6 +228,105 @@ EndoscopeAsset TipMarker() {
   return a;
 }
 
+// Deterministic uniform [0, 1) from a 32-bit Mersenne twister (std::mt19937 is specified
+// exactly; std::uniform_real_distribution is not, across standard libraries).
+double Uniform01(std::mt19937& rng) { return rng() / 4294967296.0; }
+
+// Tissue behind the instruments (marker-free tool localisation, core/calib/
+// tool_joint_localizer.h): a smooth height field (Gaussian bumps, vertex normals from the
+// analytic gradient, so the endoscope light makes moving specular highlights like on wet
+// mucosa), cells coloured in patches of four mucosa tones, and raised vessels. All tones are
+// strongly red (R well above G and B), as tissue under white light is.
+EndoscopeAsset Tissue() {
+  EndoscopeAsset a{"tissue", {}, {}};
+  std::mt19937 rng(20261213u);
+  struct Bump {
+    double x, y, s, h;
+  };
+  std::vector<Bump> bumps;
+  for (int i = 0; i < 40; ++i) {
+    const double x = (2 * Uniform01(rng) - 1) * kTissueHalfSizeMm;
+    const double y = (2 * Uniform01(rng) - 1) * kTissueHalfSizeMm;
+    const double s = 6.0 + 14.0 * Uniform01(rng);
+    const double h = (2 * Uniform01(rng) - 1) * kTissueReliefMm;
+    bumps.push_back({x, y, s, h});
+  }
+  auto height = [&](double x, double y, Vector3d* normal) {
+    double z = 0, gx = 0, gy = 0;
+    for (const Bump& b : bumps) {
+      const double dx = x - b.x, dy = y - b.y;
+      const double g = b.h * std::exp(-(dx * dx + dy * dy) / (2 * b.s * b.s));
+      z += g;
+      gx += -g * dx / (b.s * b.s);
+      gy += -g * dy / (b.s * b.s);
+    }
+    if (normal) *normal = Vector3d(-gx, -gy, 1.0).normalized();
+    return z;
+  };
+  const double phase[4] = {6.283 * Uniform01(rng), 6.283 * Uniform01(rng), 6.283 * Uniform01(rng),
+                           6.283 * Uniform01(rng)};
+  auto tone = [&](double x, double y) {
+    const double v = std::sin(0.11 * x + phase[0]) * std::cos(0.09 * y + phase[1]) +
+                     0.6 * std::sin(0.23 * x - 0.17 * y + phase[2]) +
+                     0.4 * std::cos(0.31 * y + 0.19 * x + phase[3]);
+    return std::clamp(static_cast<int>(std::floor((v + 2.0) / 1.0)), 0, 3);
+  };
+  const PhongMaterial tones[4] = {Mat("tissue_deep", {0.72, 0.16, 0.14}, 0.45, 35),
+                                  Mat("tissue_red", {0.82, 0.24, 0.20}, 0.45, 35),
+                                  Mat("tissue_pink", {0.88, 0.36, 0.32}, 0.45, 35),
+                                  Mat("tissue_pale", {0.92, 0.48, 0.40}, 0.45, 35)};
+  const double cell = 3.0;
+  const int n = static_cast<int>(std::lround(2 * kTissueHalfSizeMm / cell));
+  auto vertex = [&](int i, int j, Vector3d* nrm) {
+    const double x = -kTissueHalfSizeMm + i * cell, y = -kTissueHalfSizeMm + j * cell;
+    return Vector3d(x, y, height(x, y, nrm));
+  };
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      Vector3d n00, n10, n11, n01;
+      const Vector3d p00 = vertex(i, j, &n00), p10 = vertex(i + 1, j, &n10),
+                     p11 = vertex(i + 1, j + 1, &n11), p01 = vertex(i, j + 1, &n01);
+      a.mesh.UseMaterial(tones[tone(p00.x() + cell / 2, p00.y() + cell / 2)]);
+      a.mesh.AddTriangle(p00, p10, p11, n00, n10, n11);
+      a.mesh.AddTriangle(p00, p11, p01, n00, n11, n01);
+    }
+  }
+  // Vessels: ribbons 0.8-1.6 mm wide, 0.25 mm above the surface, meandering across the field.
+  a.mesh.UseMaterial(Mat("tissue_vessel", {0.45, 0.05, 0.07}, 0.5, 40));
+  for (int v = 0; v < 7; ++v) {
+    const double y0 = (2 * Uniform01(rng) - 1) * 0.8 * kTissueHalfSizeMm;
+    const double amp = 5 + 15 * Uniform01(rng), k = 0.03 + 0.05 * Uniform01(rng);
+    const double ph = 6.283 * Uniform01(rng), w = 0.4 + 0.4 * Uniform01(rng);
+    const double angle = (Uniform01(rng) - 0.5) * 2.0;
+    const Eigen::Rotation2Dd rot(angle);
+    auto centre = [&](double s) {
+      const Eigen::Vector2d c = rot * Eigen::Vector2d(s, y0 + amp * std::sin(k * s + ph));
+      return c;
+    };
+    const double step = 1.5;
+    for (double s = -kTissueHalfSizeMm; s < kTissueHalfSizeMm; s += step) {
+      const Eigen::Vector2d c0 = centre(s), c1 = centre(s + step);
+      if (std::abs(c0.x()) > kTissueHalfSizeMm - cell ||
+          std::abs(c0.y()) > kTissueHalfSizeMm - cell ||
+          std::abs(c1.x()) > kTissueHalfSizeMm - cell ||
+          std::abs(c1.y()) > kTissueHalfSizeMm - cell)
+        continue;
+      const Eigen::Vector2d t = (c1 - c0).normalized(), side(-t.y(), t.x());
+      Vector3d q[4];
+      Vector3d nq[4];
+      const Eigen::Vector2d xy[4] = {c0 - w * side, c0 + w * side, c1 + w * side, c1 - w * side};
+      for (int m = 0; m < 4; ++m) {
+        q[m] = Vector3d(xy[m].x(), xy[m].y(), 0);
+        q[m].z() = height(q[m].x(), q[m].y(), &nq[m]) + 0.25;
+      }
+      a.mesh.AddTriangle(q[0], q[1], q[2], nq[0], nq[1], nq[2]);
+      a.mesh.AddTriangle(q[0], q[2], q[3], nq[0], nq[2], nq[3]);
+    }
+  }
+  a.landmarks = {{"centre", {0, 0, height(0, 0, nullptr)}}};
+  return a;
+}
+
 }  // namespace
 
 std::vector<EndoscopeAsset> BuildEndoscopeAssets() {
@@ -237,6 +342,7 @@ std::vector<EndoscopeAsset> BuildEndoscopeAssets() {
   out.push_back(PegBoard());
   out.push_back(MarkerSphere());
   out.push_back(TipMarker());
+  out.push_back(Tissue());
   return out;
 }
 

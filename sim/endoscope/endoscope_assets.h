@@ -16,6 +16,10 @@
 //    (c * square, r * square, 0) as OpenCV's object points; landmarks `corner_r_c`.
 //  - peg_board: 12 pegs (3 rows x 4), landmarks `peg_1`..`peg_12` at the peg tops.
 //  - marker_sphere: 0.5 mm radius emissive sphere centred at the origin (truth markers).
+//  - tissue: a wet tissue surface behind the instruments (the marker-free tool localisation's
+//    background): a smooth height field of bumps (+-kTissueReliefMm) about z = 0 over
+//    x, y in +-kTissueHalfSizeMm, mucosa tones in patches, and raised blood vessels. Fixed
+//    procedural seed, so the bytes do not change between generations.
 //  - tip_marker: kTipMarkerRadiusMm emissive green bead centred at the origin: the tool-tip
 //    fiducial, placed touching the jaw tip (centre kTipMarkerRadiusMm beyond the tip along +z).
 #pragma once
@@ -40,6 +44,8 @@ struct CheckerboardSpec {
 inline constexpr CheckerboardSpec kCheckerboard{};
 inline constexpr double kMarkerRadiusMm = 0.5;
 inline constexpr double kTipMarkerRadiusMm = 0.6;
+inline constexpr double kTissueHalfSizeMm = 95.0;
+inline constexpr double kTissueReliefMm = 4.0;
 
 using Landmarks = std::vector<std::pair<std::string, Eigen::Vector3d>>;
 

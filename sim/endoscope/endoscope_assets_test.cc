@@ -24,7 +24,7 @@ TEST(EndoscopeAssets, CommittedFilesMatchTheGenerator) {
       (std::filesystem::temp_directory_path() / "purkinje_endoscope_assets_test").string();
   std::filesystem::remove_all(dir);
   const std::vector<std::string> files = WriteEndoscopeAssets(dir);
-  EXPECT_EQ(files.size(), 27u);
+  EXPECT_EQ(files.size(), 30u);
   for (const std::string& f : files) {
     const std::string name = std::filesystem::path(f).filename().string();
     const std::string committed = std::string(PURKINJE_SOURCE_DIR) + "/assets/endoscope/" + name;

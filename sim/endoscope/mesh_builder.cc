@@ -36,6 +36,13 @@ void MeshBuilder::AddTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b
   current().triangles.push_back({Vertex{a, n}, Vertex{b, n}, Vertex{c, n}});
 }
 
+void MeshBuilder::AddTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                              const Eigen::Vector3d& c, const Eigen::Vector3d& na,
+                              const Eigen::Vector3d& nb, const Eigen::Vector3d& nc) {
+  current().triangles.push_back(
+      {Vertex{a, na.normalized()}, Vertex{b, nb.normalized()}, Vertex{c, nc.normalized()}});
+}
+
 void MeshBuilder::AddHexahedron(const std::array<Eigen::Vector3d, 8>& v) {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& p : v) centre += p / 8.0;

@@ -40,6 +40,9 @@ class MeshBuilder {
   void AddSphere(const Eigen::Vector3d& centre, double radius_mm, int stacks = 16, int slices = 32);
   /// One flat triangle; its normal follows the right-hand rule a->b->c.
   void AddTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+  /// One triangle with given (unit) vertex normals, for smooth surfaces (height fields).
+  void AddTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                   const Eigen::Vector3d& na, const Eigen::Vector3d& nb, const Eigen::Vector3d& nc);
 
   size_t triangle_count() const;
 
