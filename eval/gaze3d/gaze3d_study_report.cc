@@ -316,8 +316,9 @@ int RunGaze3dStudy(const Gaze3dStudyOptions& options) {
        "collapse}td,th{border:1px solid #999;padding:3px 8px;text-align:right}</style></head><body>"
     << fmt::format(
            "<h1>3D gaze accuracy study (thesis 4.3-4.7)</h1><p>{} synthetic participants, "
-           "seed {}; {} estimates invalid (skipped).</p>",
-           r.participants, r.seed, r.invalid_samples)
+           "seed {}; {} estimates invalid (skipped). Conditions: depth perception {}, hand-eye "
+           "tip localisation {}.</p>",
+           r.participants, r.seed, r.invalid_samples, r.depth_perception, r.tip_localisation)
     << "<h2>Table 4.3: 3D gaze error (mm)</h2><p>Mean &plusmn; sd over participants of each "
        "participant's mean error on the test board.</p><table><tr><th>method</th><th>test</th>"
        "<th>ours</th><th>thesis</th></tr>";
