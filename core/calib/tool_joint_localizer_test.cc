@@ -116,7 +116,9 @@ TEST(ToolJointLocalizer, FindsTheJointOfARayCastShaft) {
                 (det->uv_px - truth).norm());
     EXPECT_LT((det->uv_px - truth).norm(), 0.8);
     EXPECT_NEAR(det->joint_depth_mm, k.joint.z(), 1.0);
-    if (std::abs(k.tilt_deg) >= 15) EXPECT_EQ(det->end_face_visible, k.tilt_deg > 0);
+    if (std::abs(k.tilt_deg) >= 15) {
+      EXPECT_EQ(det->end_face_visible, k.tilt_deg > 0);
+    }
   }
 }
 
