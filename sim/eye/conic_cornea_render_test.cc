@@ -16,11 +16,14 @@
 #include "sim/eye/eye_renderer.h"
 #include "sim/eye/eye_test_fixtures.h"
 #include "sim/eye/ray_optics.h"
+#include "sim/eye/rendered_pupil_region.h"
 #include "sim/scene/subject_loader.h"
 
 namespace purkinje::sim {
 namespace {
 
+using testing::MeasureRenderedPupilRegion;
+using testing::RenderedPupilRegion;
 using testing::TypicalAnatomy;
 using testing::V3Rig;
 
@@ -106,25 +109,11 @@ TEST_P(ConicCorneaTest, ImagedPupilCentroidMatchesTruthEllipseWithinATenthOfAPix
     st.gaze_yaw_deg = yaw;
     st.gaze_pitch_deg = pitch;
     st.pupil_diameter_mm = diam;
-    RenderOptions opt;
-    opt.glints = false;
-    opt.samples_per_pixel = 16;
-    RenderOptions filled = opt;
-    filled.pupil_as_iris = true;
-    const EyeRender r = RenderEye(rig, a, EyeSide::kRight, st, opt, 2);
-    const EyeRender f = RenderEye(rig, a, EyeSide::kRight, st, filled, 2);
+    const RenderedPupilRegion m = MeasureRenderedPupilRegion(rig, a, st);
+    const EyeRender& r = m.render;
     ASSERT_DOUBLE_EQ(r.truth.pupil_visible_fraction, 1.0);
     const Ellipse& e = r.truth.pupil_ellipse;
-    const double k = a.iris_albedo / (a.iris_albedo - a.pupil_albedo);
-    double s = 0, su = 0, sv = 0;
-    const int w = static_cast<int>(e.a) + 4;
-    for (int v = int(e.cy) - w; v <= int(e.cy) + w; ++v)
-      for (int u = int(e.cx) - w; u <= int(e.cx) + w; ++u) {
-        const double fv = f.irradiance.at<float>(v, u), rv = r.irradiance.at<float>(v, u);
-        if (fv <= 0) continue;
-        const double c = std::clamp((fv - rv) / fv * k, 0.0, 1.0);
-        s += c, su += c * u, sv += c * v;
-      }
+    const double s = m.area_px2, su = m.centroid_u_px * s, sv = m.centroid_v_px * s;
     max_err = std::max(max_err, std::hypot(su / s - e.cx, sv / s - e.cy));
     EXPECT_NEAR(su / s, e.cx, 0.1) << q << " " << yaw << "," << pitch;
     EXPECT_NEAR(sv / s, e.cy, 0.1) << q << " " << yaw << "," << pitch;
