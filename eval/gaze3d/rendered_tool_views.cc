@@ -223,41 +223,47 @@ sim::StereoProjection RenderedEndoscope::Truth(const Eigen::Vector3d& p_endoscop
   return renderer_->endoscope().ProjectEndoscope(p_endoscope_mm);
 }
 
+namespace {
+
+// An observation of `p_mm` with its true image points (where they exist), not yet found.
+TipObservation ObservationWithTruth(const RenderedEndoscope& view, const Eigen::Vector3d& p_mm) {
+  TipObservation o;
+  o.p_truth_mm = p_mm;
+  const sim::StereoProjection t = view.Truth(p_mm);
+  if (t.left_px) o.truth_left_px = *t.left_px;
+  if (t.right_px) o.truth_right_px = *t.right_px;
+  return o;
+}
+
+// Marks `o` found at the given image points and triangulates them with the calibrated rig.
+void SetFound(TipObservation& o, const Eigen::Vector2d& uv_left_px,
+              const Eigen::Vector2d& uv_right_px, const StereoRig& calibrated) {
+  o.found = true;
+  o.uv_left_px = uv_left_px;
+  o.uv_right_px = uv_right_px;
+  const auto tri = TriangulatePoint(calibrated, o.uv_left_px, o.uv_right_px);
+  if (tri) o.p_triangulated_mm = tri->p_endoscope_mm;
+}
+
+}  // namespace
+
 TipObservation LocateTip(const RenderedEndoscope& view, const sim::StereoFrame& frame,
                          const Eigen::Vector3d& p_bead, const ToolTipDetectorParams& params,
                          const StereoRig& calibrated) {
-  TipObservation o;
-  o.p_truth_mm = p_bead;
-  const sim::StereoProjection t = view.Truth(p_bead);
-  if (t.left_px) o.truth_left_px = *t.left_px;
-  if (t.right_px) o.truth_right_px = *t.right_px;
+  TipObservation o = ObservationWithTruth(view, p_bead);
   const auto l = DetectToolTip(frame.left_bgr, params, &o.failure_left);
   const auto r = DetectToolTip(frame.right_bgr, params, &o.failure_right);
-  if (!l || !r) return o;
-  o.found = true;
-  o.uv_left_px = l->uv_px;
-  o.uv_right_px = r->uv_px;
-  const auto tri = TriangulatePoint(calibrated, o.uv_left_px, o.uv_right_px);
-  if (tri) o.p_triangulated_mm = tri->p_endoscope_mm;
+  if (l && r) SetFound(o, l->uv_px, r->uv_px, calibrated);
   return o;
 }
 
 TipObservation LocateJoint(const RenderedEndoscope& view, const sim::StereoFrame& frame,
                            const Eigen::Vector3d& p_joint, const ToolJointLocalizerParams& params,
                            const StereoRig& calibrated) {
-  TipObservation o;
-  o.p_truth_mm = p_joint;
-  const sim::StereoProjection t = view.Truth(p_joint);
-  if (t.left_px) o.truth_left_px = *t.left_px;
-  if (t.right_px) o.truth_right_px = *t.right_px;
+  TipObservation o = ObservationWithTruth(view, p_joint);
   const auto l = LocateToolJoint(frame.left_bgr, calibrated.left, params, &o.joint_failure_left);
   const auto r = LocateToolJoint(frame.right_bgr, calibrated.right, params, &o.joint_failure_right);
-  if (!l || !r) return o;
-  o.found = true;
-  o.uv_left_px = l->uv_px;
-  o.uv_right_px = r->uv_px;
-  const auto tri = TriangulatePoint(calibrated, o.uv_left_px, o.uv_right_px);
-  if (tri) o.p_triangulated_mm = tri->p_endoscope_mm;
+  if (l && r) SetFound(o, l->uv_px, r->uv_px, calibrated);
   return o;
 }
 
@@ -288,11 +294,7 @@ TipObservation AnnotateJoint(const RenderedEndoscope& view, const sim::StereoFra
   if (frame && (!visible(frame->left_depth_mm, o.truth_left_px, p_joint.z()) ||
                 !visible(frame->right_depth_mm, o.truth_right_px, p_right.z())))
     return o;
-  o.found = true;
-  o.uv_left_px = o.truth_left_px + nl;
-  o.uv_right_px = o.truth_right_px + nr;
-  const auto tri = TriangulatePoint(calibrated, o.uv_left_px, o.uv_right_px);
-  if (tri) o.p_triangulated_mm = tri->p_endoscope_mm;
+  SetFound(o, o.truth_left_px + nl, o.truth_right_px + nr, calibrated);
   return o;
 }
 
