@@ -114,6 +114,11 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
           }
           if (!nodes_hit) face = 0;
           if (face) packets->FaceRadiance(frac, span, rad);
+          if (face == (1u << kLanes) - 1 && n_lanes == kLanes) {  // the common case
+            std::memcpy(row + c0, rad, sizeof rad);
+            std::memset(mrow + c0, static_cast<int>(Material::kFace), kLanes);
+            continue;
+          }
           for (int l = 0; l < n_lanes; ++l) {
             if (face >> l & 1) {
               row[c0 + l] = rad[l];
@@ -207,11 +212,13 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     thread_local std::vector<uint8_t> edge_row;
     edge_row.assign(W + 8, 0);
     for (int v = 0; v < H; ++v) {
-      const uint8_t* m = &material[static_cast<size_t>(v) * W];
-      const uint8_t* up = v > 0 ? m - W : m;
-      const uint8_t* down = v + 1 < H ? m + W : m;
-      uint8_t* e = edge_row.data();
-      for (int u = 1; u + 1 < W; ++u)
+      // (__restrict: the rows do not overlap the flags, so the loop vectorises.)
+      const uint8_t* __restrict m = &material[static_cast<size_t>(v) * W];
+      const uint8_t* __restrict up = v > 0 ? m - W : m;
+      const uint8_t* __restrict down = v + 1 < H ? m + W : m;
+      uint8_t* __restrict e = edge_row.data();
+      const int last = W - 1;
+      for (int u = 1; u < last; ++u)
         e[u] = (m[u] ^ up[u]) | (m[u] ^ down[u]) | (m[u] ^ m[u - 1]) | (m[u] ^ m[u + 1]);
       e[0] = (m[0] ^ up[0]) | (m[0] ^ down[0]) | (W > 1 ? m[0] ^ m[1] : 0);
       if (W > 1)
@@ -227,17 +234,18 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
         }
         if (!e[u]) continue;
         edge_pixels.push_back(v * W + u);
+        const RayTable::PixelCorners corners = table->Corners(u, v);
         uint64_t h = SplitMix64(seed ^ (static_cast<uint64_t>(v) * W + u) * 0x9E3779B97F4A7C15ull);
-        for (int j = 0; j < n; ++j) {
-          for (int i = 0; i < n; ++i) {
+        const size_t first = sx.size();
+        sx.resize(first + n * n);
+        sy.resize(first + n * n);
+        for (int j = 0, k = 0; j < n; ++j) {
+          for (int i = 0; i < n; ++i, ++k) {
             h = SplitMix64(h);
             const double ju = HashToUnit(h);
             h = SplitMix64(h);
             const double jv = HashToUnit(h);
-            double dx, dy;
-            table->Direction(u, v, (i + ju) / n, (j + jv) / n, &dx, &dy);
-            sx.push_back(dx);
-            sy.push_back(dy);
+            corners.Direction((i + ju) / n, (j + jv) / n, &sx[first + k], &sy[first + k]);
           }
         }
       }

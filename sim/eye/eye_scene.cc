@@ -584,9 +584,10 @@ RayHit TraceRay(const EyeScene& s, const Eigen::Vector3d& d_in, const RenderOpti
         const double R = s.lid_radius_mm;
         if (Y >= Yu) albedo *= 1 - (s.mascara ? 0.85 : 0.55) * ExpNeg((Y - Yu) * R / 0.6);
         if (Y <= Yl) albedo *= 1 - (s.mascara ? 0.6 : 0.3) * ExpNeg((Yl - Y) * R / 0.5);
-        const float tx = s.tex->skin.Sample(p_lid.dot(s.hx) * 6.4, p_lid.dot(s.hy) * 6.4);
-        const float fine = s.tex->detail.Sample(p_lid.dot(s.hx) * 12.8, p_lid.dot(s.hy) * 12.8);
-        albedo *= 1 + s.skin_contrast * (0.12 * tx + 0.04 * fine);
+        const double hx = p_lid.dot(s.hx), hy = p_lid.dot(s.hy);
+        const float tx = s.tex->skin.Sample(hx * kSkinTexelsPerMm, hy * kSkinTexelsPerMm);
+        const float fine = s.tex->detail.Sample(hx * kDetailTexelsPerMm, hy * kDetailTexelsPerMm);
+        albedo *= 1 + s.skin_contrast * (kLidSkinWeight * tx + kSkinDetailWeight * fine);
         radiance = albedo * (DiffuseLight(s, p_lid, n) + s.ambient);
       }
     } else {

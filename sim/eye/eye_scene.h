@@ -195,9 +195,11 @@ FaceSample FaceShading(const EyeScene& scene, const Eigen::Vector3d& d);
 /// (Inline: the renderer calls it for most pixels.)
 inline double FaceRadiance(const EyeScene& scene, const FaceSample& f) {
   if (!f.hit) return 0;
-  const float tx = scene.tex->skin.Sample(f.x_mm * 6.4, f.y_mm * 6.4);
-  const float fine = scene.tex->detail.Sample(f.x_mm * 12.8, f.y_mm * 12.8);
-  return scene.skin_albedo * (1 + scene.skin_contrast * (0.15 * tx + 0.04 * fine)) * f.light;
+  const float tx = scene.tex->skin.Sample(f.x_mm * kSkinTexelsPerMm, f.y_mm * kSkinTexelsPerMm);
+  const float fine =
+      scene.tex->detail.Sample(f.x_mm * kDetailTexelsPerMm, f.y_mm * kDetailTexelsPerMm);
+  return scene.skin_albedo *
+         (1 + scene.skin_contrast * (kFaceSkinWeight * tx + kSkinDetailWeight * fine)) * f.light;
 }
 
 /// Eyelash opacity (0..1) at lid coordinates (X, Y) on the lash shell (see EyeScene): the

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/eye/packet_tracer_constants.h"
 
@@ -23,7 +24,9 @@ packet_internal::C3 ToC3(const Eigen::Vector3d& v) {
 }
 }  // namespace
 
-struct PacketTracer::Constants : packet_internal::PacketConstants {};
+struct PacketTracer::Constants : packet_internal::PacketConstants {
+  std::vector<packet_internal::PacketLash> lash_storage;
+};
 
 PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
     : scene_(s), avx2_(allow_avx2 && packet_avx2::Available()) {
@@ -32,13 +35,31 @@ PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
   auto k = std::make_unique<Constants>();
   if (s.leds.size() > static_cast<size_t>(Constants::kMaxLeds))
     throw std::invalid_argument("PacketTracer: more than 16 LEDs");
-  k->scene = &s;
-  k->skin = s.tex->skin.v.data();
-  k->skin_size = s.tex->skin.size;
-  k->detail = s.tex->detail.v.data();
-  k->detail_size = s.tex->detail.size;
+  k->face_skin = s.tex->face_skin.v.data();
+  k->lid_skin = s.tex->lid_skin.v.data();
+  k->skin_size = s.tex->face_skin.size;
+  if (s.tex->lid_skin.size != k->skin_size)
+    throw std::invalid_argument("PacketTracer: face and lid skin textures differ in size");
+  k->detail = s.tex->detail_padded.v.data();
+  k->detail_size = s.tex->detail_padded.size;
   k->lash_cell_start = s.lash_cell_start.data();
-  k->iris = s.tex->iris.v.data();
+  k->lash_cell_items = s.lash_cell_items.data();
+  k->lash_storage.reserve(s.lashes.size());
+  for (const Lash& l : s.lashes) {
+    auto f = [](double x) { return static_cast<float>(x); };
+    auto inv_len2 = [](double vx, double vy) {
+      const double l2 = vx * vx + vy * vy;
+      return static_cast<float>(l2 > 0 ? 1 / l2 : 0);
+    };
+    const double v1x = l.x1 - l.x0, v1y = l.y1 - l.y0, v2x = l.x2 - l.x1, v2y = l.y2 - l.y1;
+    k->lash_storage.push_back({f(l.x0), f(l.y0), f(v1x), f(v1y), inv_len2(v1x, v1y), f(l.x1),
+                               f(l.y1), f(v2x), f(v2y), inv_len2(v2x, v2y), f(l.width),
+                               f(l.min_x), f(l.max_x), f(l.min_y), f(l.max_y)});
+  }
+  k->lash = k->lash_storage.data();
+  k->lash_footprint = static_cast<float>(s.lash_footprint);
+  k->inv_lash_footprint = static_cast<float>(1 / s.lash_footprint);
+  k->iris = s.tex->iris_padded.data();
   k->iris_n_rho = s.tex->iris.n_rho;
   k->iris_n_theta = s.tex->iris.n_theta;
   for (const SceneLight& l : s.leds) {
@@ -58,6 +79,10 @@ PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
   k->hy = ToC3(s.hy);
   k->hz = ToC3(s.hz);
   k->shell_cos2 = static_cast<float>(s.shell_cos2);
+  {
+    const double dist = e.rotation_center_mm.norm(), r = s.lid_radius_mm;
+    k->lid_cos2 = dist > r ? static_cast<float>(1 - (r / dist) * (r / dist)) : -1.f;
+  }
   k->face_k = static_cast<float>(s.face_curvature);
   k->face_ox = static_cast<float>(s.face_cam_x);
   k->face_oy = static_cast<float>(s.face_cam_y);

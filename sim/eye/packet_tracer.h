@@ -44,9 +44,11 @@ class PacketTracer {
   /// (as TraceRay(...).radiance) and its Material as uint8_t.
   void Trace(const float* dx, const float* dy, float* radiance, uint8_t* material) const;
 
-  /// Bit i set where camera ray (dx[i], dy[i], 1) cannot reach the lash shell, so that it sees
-  /// only the face skin (RayMissesEyeRegion in eye_scene.h, in float with a 1e-5 relative margin
-  /// towards "may reach": a borderline ray takes Trace). 0 in spectacle scenes.
+  /// Bit i set where camera ray (dx[i], dy[i], 1) can see only the face skin, i.e. where Trace
+  /// would shade it as bare face: rays that cannot reach the lash shell (RayMissesEyeRegion in
+  /// eye_scene.h), and rays between the shell's and the lid sphere's silhouettes whose shell
+  /// point lies in a lash-grid cell without lashes. Cone tests in float with a 1e-5 relative
+  /// margin towards "may reach": a borderline ray takes Trace. 0 in spectacle scenes.
   unsigned MissesEyeRegion(const float* dx, const float* dy) const;
 
   /// Face skin lighting and head-frame texture coordinates (FaceSample) at the two ends of a

@@ -23,23 +23,36 @@ struct PacketLed {
   const float* cone_lut = nullptr;  // SceneLight::cone_lut, 257 entries
 };
 
+// A lash (EyeScene::Lash) for LashCoverage in float: its two segments as origin, direction
+// and inverse squared length (0 for a degenerate segment), root width, and bounding box.
+struct PacketLash {
+  float x0, y0, v1x, v1y, inv1, x1, y1, v2x, v2y, inv2, width;
+  float min_x, max_x, min_y, max_y;
+};
+
 struct PacketConstants {
   static constexpr int kMaxLeds = 16;
   PacketLed leds[kMaxLeds];
   int n_leds = 0;
-  const EyeScene* scene = nullptr;  // for LashCoverage
-  const float* skin = nullptr;      // TileTexture texels and size (a power of two)
+  // Padded textures (PaddedTile, procedural_texture.h): texels, size (a power of two), stride
+  // size + 1. The skin ones have the shading weights folded in (EyeTextures::face_skin ...).
+  const float* face_skin = nullptr;
+  const float* lid_skin = nullptr;
   const float* detail = nullptr;
   int skin_size = 0, detail_size = 0;
-  const float* iris = nullptr;  // IrisTexture texels, n_rho x n_theta, rho-major
+  const float* iris = nullptr;  // EyeTextures::iris_padded, n_rho x (n_theta + 1), rho-major
   int iris_n_rho = 0, iris_n_theta = 0;
   const int* lash_cell_start = nullptr;  // EyeScene::lash_cell_start
+  const int* lash_cell_items = nullptr;  // EyeScene::lash_cell_items
+  const PacketLash* lash = nullptr;      // EyeScene::lashes in float
+  float lash_footprint = 0, inv_lash_footprint = 0;
   float diffuse_scale = 0;               // light_scale / pi
   float ambient = 0;
   C3 c;  // rotation centre
   float c2 = 0;
   C3 hx, hy, hz;
   float shell_cos2 = -1;  // EyeScene::shell_cos2
+  float lid_cos2 = -1;    // the same for the lid sphere (-1: camera inside it)
   float face_k = 0, face_ox = 0, face_oy = 0, face_c = 0, face_depth = 0;
   float lid_r = 0, lash_r = 0;
   bool lashes = false;

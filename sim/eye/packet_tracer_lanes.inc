@@ -9,6 +9,7 @@ namespace purkinje::sim::PURKINJE_PACKET_NS {
 namespace {
 
 using packet_internal::C3;
+using packet_internal::PacketLash;
 using packet_internal::PacketLed;
 using K = packet_internal::PacketConstants;
 
@@ -46,23 +47,37 @@ inline vi FloorInt(vf x) {
   const vi i = ToInt(x);
   return i + (x < ToFloat(i));  // a true comparison is -1
 }
-// base[idx[i]] in every lane (AVX2: one gather instruction; else through small arrays, as SSE
-// has no gather and element-wise vector access compiles to many more shuffles).
-inline vf Gather(const float* base, vi idx) {
-  vf out;
+// (base[idx[i]], base[idx[i] + 1]) in every lane, for float or int32 tables: the two adjacent
+// values as one 64-bit element (AVX2: two 4-element gathers and a de-interleave, which moves
+// bits and converts nothing), half the elements of two single gathers.
+template <typename V, typename T>
+inline void Gather2(const T* base, vi idx, V* first, V* second) {
+  static_assert(sizeof(T) == 4 && sizeof(V) == sizeof(vf));
 #if PURKINJE_PACKET_AVX2
   __m256i i;
   std::memcpy(&i, &idx, sizeof i);
-  const __m256 r = _mm256_i32gather_ps(base, i, 4);
-  std::memcpy(&out, &r, sizeof out);
+  const long long* b = reinterpret_cast<const long long*>(base);  // scale 4: idx counts values
+  const __m256 p0 = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_castsi256_si128(i), 4));
+  const __m256 p1 =
+      _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_extracti128_si256(i, 1), 4));
+  // p0 = a0 b0 a1 b1 | a2 b2 a3 b3, p1 = a4 b4 a5 b5 | a6 b6 a7 b7.
+  const __m256 ev = _mm256_shuffle_ps(p0, p1, _MM_SHUFFLE(2, 0, 2, 0));  // a0 a1 a4 a5 | a2 a3 a6 a7
+  const __m256 od = _mm256_shuffle_ps(p0, p1, _MM_SHUFFLE(3, 1, 3, 1));
+  const __m256 a = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(ev), 0xD8));
+  const __m256 c = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(od), 0xD8));
+  std::memcpy(first, &a, sizeof a);
+  std::memcpy(second, &c, sizeof c);
 #else
   alignas(16) int32_t ia[L];
-  alignas(16) float oa[L];
+  alignas(16) T oa[L], ob[L];
   std::memcpy(ia, &idx, sizeof ia);
-  for (int k = 0; k < L; ++k) oa[k] = base[ia[k]];
-  std::memcpy(&out, oa, sizeof out);
+  for (int k = 0; k < L; ++k) {
+    oa[k] = base[ia[k]];
+    ob[k] = base[ia[k] + 1];
+  }
+  std::memcpy(first, oa, sizeof oa);
+  std::memcpy(second, ob, sizeof ob);
 #endif
-  return out;
 }
 inline vf Min(vf a, vf b) { return a < b ? a : b; }
 inline vf Max(vf a, vf b) { return a > b ? a : b; }
@@ -170,7 +185,8 @@ inline vf Cone(const PacketLed& l, vf cos_e) {
   vi i = ToInt(x);
   i = i > 255 ? vi{} + 255 : i;
   const vf t = x - ToFloat(i);
-  const vf a = Gather(l.cone_lut, i), b = Gather(l.cone_lut + 1, i);
+  vf a, b;
+  Gather2(l.cone_lut, i, &a, &b);
   return cos_e > 0 ? (1 - t) * a + t * b : Splat(0);
 }
 
@@ -205,7 +221,8 @@ inline vf LowerLidY(const K& k, vf X) {
   return Abs(s) >= 1 ? line : lid;
 }
 
-// TileTexture::Sample for lanes (bilinear, wrap-around); inactive lanes read texel 0.
+// PaddedTile::Sample for lanes (bilinear, wrap-around; procedural_texture.h); inactive lanes
+// read texel 0.
 __attribute__((always_inline)) inline vf SampleTile(const float* texels, int size, vi active, vf x,
                                                     vf y) {
   x = active ? x : Splat(0);
@@ -214,11 +231,11 @@ __attribute__((always_inline)) inline vf SampleTile(const float* texels, int siz
   const int mask = size - 1;
   const int shift = __builtin_ctz(static_cast<unsigned>(size));  // size is a power of two
   const vi ix = fx & mask, iy = fy & mask;
-  const vi jx = (ix + 1) & mask, jy = (iy + 1) & mask;
   const vf tx = x - ToFloat(fx), ty = y - ToFloat(fy);
-  const vi r0 = iy << shift, r1 = jy << shift;
-  const vf a = Gather(texels, r0 + ix), b = Gather(texels, r0 + jx);
-  const vf c = Gather(texels, r1 + ix), d = Gather(texels, r1 + jx);
+  const vi r0 = (iy << shift) + iy + ix;  // stride size + 1
+  vf a, b, c, d;
+  Gather2(texels, r0, &a, &b);
+  Gather2(texels, r0 + (size + 1), &c, &d);
   return (1 - ty) * ((1 - tx) * a + tx * b) + ty * ((1 - tx) * c + tx * d);
 }
 
@@ -235,11 +252,12 @@ inline vf SampleIris(const K& k, vi active, vf rho, vf theta) {
   const vi fa = FloorInt(a);
   vi a0 = ToInt(a);
   a0 = a0 >= nt ? a0 - nt : (a0 < 0 ? a0 + nt : a0);
-  const vi a1 = a0 + 1 >= nt ? a0 + 1 - nt : a0 + 1;
   const vf tr = r - ToFloat(r0), ta = a - ToFloat(fa);
-  const vi row0 = r0 * nt, row1 = r1 * nt;
-  const vf v00 = Gather(k.iris, row0 + a0), v01 = Gather(k.iris, row0 + a1);
-  const vf v10 = Gather(k.iris, row1 + a0), v11 = Gather(k.iris, row1 + a1);
+  // Padded rows (stride nt + 1): texel a0 + 1 is column 0 again when a0 = nt - 1.
+  const vi row0 = r0 * (nt + 1), row1 = r1 * (nt + 1);
+  vf v00, v01, v10, v11;
+  Gather2(k.iris, row0 + a0, &v00, &v01);
+  Gather2(k.iris, row1 + a0, &v10, &v11);
   return (1 - tr) * ((1 - ta) * v00 + ta * v01) + tr * ((1 - ta) * v10 + ta * v11);
 }
 
@@ -268,6 +286,65 @@ inline vf Fresnel(vf cos_i, float n2) {
   return sin_t >= 1 ? Splat(1) : 0.5f * (rs * rs + rp * rp);
 }
 
+// LashCoverage (eye_scene.h) in float for one ray at lid coordinates (X, Y) whose grid cell
+// lists lash_cell_items[begin, end): the same lashes, segments, taper and box filter.
+inline float LashCoverage(const K& k, float X, float Y, int begin, int end) {
+  float transmit = 1;
+  const float fp = k.lash_footprint, inv_fp = k.inv_lash_footprint;
+  for (int i = begin; i < end; ++i) {
+    const PacketLash& l = k.lash[k.lash_cell_items[i]];
+    if (X < l.min_x || X > l.max_x || Y < l.min_y || Y > l.max_y) continue;
+    const float ax = X - l.x0, ay = Y - l.y0;
+    const float t1 = std::min(std::max((ax * l.v1x + ay * l.v1y) * l.inv1, 0.f), 1.f);
+    const float e1x = ax - t1 * l.v1x, e1y = ay - t1 * l.v1y;
+    const float bx = X - l.x1, by = Y - l.y1;
+    const float t2 = std::min(std::max((bx * l.v2x + by * l.v2y) * l.inv2, 0.f), 1.f);
+    const float e2x = bx - t2 * l.v2x, e2y = by - t2 * l.v2y;
+    const float d1 = e1x * e1x + e1y * e1y, d2 = e2x * e2x + e2y * e2y;
+    const float t = d1 < d2 ? 0.5f * t1 : 0.5f + 0.5f * t2;
+    const float d = std::sqrt(d1 < d2 ? d1 : d2);
+    const float w = l.width * (1 - 0.75f * t);  // tapers to the tip
+    // Box-filtered coverage of a line of width w by a pixel of footprint fp.
+    const float cov = std::min(std::max((0.5f * w + 0.5f * fp - d) * inv_fp, 0.f), 1.f) *
+                      std::min(1.f, w * inv_fp);
+    transmit *= 1 - cov;
+  }
+  return 1 - transmit;
+}
+
+// Lanes whose point p_shell on the lash shell (camera frame; lanes in `active`) lies in a
+// lash-grid cell that lists lashes (EyeScene::lash_cell_start), the cells' item ranges and
+// the lid coordinates (X, Y) of p_shell. One function for Trace and MissesEyeRegion, so that
+// both reach the same cells bit for bit.
+struct LashCells {
+  vi listed, begin, end;
+  vf X, Y;
+};
+inline LashCells FindLashCells(const K& k, const V3& p_shell, vi active) {
+  LashCells out;
+  const V3 r = Sub(p_shell, k.c);
+  const vf inv = 1 / Sqrt(Dot(r, r));
+  out.X = Dot(r, k.hx) * inv;
+  out.Y = -Dot(r, k.hy) * inv;
+  constexpr float scale_x =
+      EyeScene::kLashCellsX / (EyeScene::kLashGridMax - EyeScene::kLashGridMin);
+  constexpr float scale_y =
+      EyeScene::kLashCellsY / (EyeScene::kLashGridMax - EyeScene::kLashGridMin);
+  const vi in_grid = active & (out.X >= float(EyeScene::kLashGridMin)) &
+                     (out.X <= float(EyeScene::kLashGridMax));
+  out.listed = in_grid;
+  if (!Any(in_grid)) return out;
+  // (Max before the conversion also maps NaN to cell 0.)
+  vi cx = ToInt(Max((out.X - float(EyeScene::kLashGridMin)) * scale_x, Splat(0)));
+  vi cy = ToInt(Min(Max((out.Y - float(EyeScene::kLashGridMin)) * scale_y, Splat(0)),
+                    Splat(EyeScene::kLashCellsY - 1)));
+  cx = cx > EyeScene::kLashCellsX - 1 ? vi{} + (EyeScene::kLashCellsX - 1) : cx;
+  const vi cell = cy * EyeScene::kLashCellsX + cx;
+  Gather2(k.lash_cell_start, cell, &out.begin, &out.end);
+  out.listed = in_grid & (out.begin != out.end);
+  return out;
+}
+
 // Face skin radiance at points p (FaceShading + FaceRadiance).
 inline vf FaceSkin(const K& k, vi active, const V3& p) {
   const V3 r = Sub(p, k.c);
@@ -277,9 +354,9 @@ inline vf FaceSkin(const K& k, vi active, const V3& p) {
                            k.hz.y - k2 * rx * k.hx.y - k2 * ry * k.hy.y,
                            k.hz.z - k2 * rx * k.hx.z - k2 * ry * k.hy.z});
   const vf light = Diffuse(k, p, n) + k.ambient;
-  const vf tx = SampleTile(k.skin, k.skin_size, active, rx * 6.4f, ry * 6.4f);
-  const vf fine = SampleTile(k.detail, k.detail_size, active, rx * 12.8f, ry * 12.8f);
-  return k.skin_albedo * (1 + k.skin_contrast * (0.15f * tx + 0.04f * fine)) * light;
+  constexpr float kScale = kDetailTexelsPerMm;
+  const vf tx = SampleTile(k.face_skin, k.skin_size, active, rx * kScale, ry * kScale);
+  return k.skin_albedo * (1 + k.skin_contrast * tx) * light;
 }
 
 }  // namespace
@@ -291,10 +368,25 @@ unsigned MissesEyeRegion(const K& k, const float* dx, const float* dy) {
   std::memcpy(&dyv, dy, sizeof dyv);
   const V3 d{dxv, dyv, Splat(1)};
   const vf dc = Dot(d, k.c);
-  const vi reach = (dc > 0) & (dc * dc * (1 + 1e-5f) > k.shell_cos2 * k.c2 * Dot(d, d));
+  const vf d2 = Dot(d, d);
+  const vi reach = (dc > 0) & (dc * dc * (1 + 1e-5f) > k.shell_cos2 * k.c2 * d2);
+  vi face = ~reach;
+  if (k.lid_cos2 >= 0 && Any(reach)) {
+    // The ring between the lash shell's silhouette and the lid sphere's (1.5 mm wide about the
+    // lid) shows the face too, unless a lash is in front: Trace finds no lid there (the cone
+    // test has the same 1e-5 margin towards "may hit"), and its lash coverage is 0 where the
+    // shell point's cell lists no lash (the same FindLashCells as Trace).
+    const vi lid_cone = (dc > 0) & (dc * dc * (1 + 1e-5f) > k.lid_cos2 * k.c2 * d2);
+    vi ring = reach & ~lid_cone;
+    if (k.lashes && Any(ring)) {
+      const SphereRoots sh = SphereFromOrigin(d, d2, dc, k.c, k.lash_r);
+      ring &= ~FindLashCells(k, Mul(sh.near, d), ring).listed;
+    }
+    face |= ring;
+  }
   unsigned mask = 0;
   for (int i = 0; i < L; ++i)
-    if (!reach[i]) mask |= 1u << i;
+    if (face[i]) mask |= 1u << i;
   return mask;
 }
 
@@ -305,15 +397,14 @@ void FaceRadiance(const K& k, const float* fraction, const float* span, float* r
   const vf x = span[2] + f * (span[3] - span[2]);
   const vf y = span[4] + f * (span[5] - span[4]);
   const vi all = vi{} - 1;
-  const vf tx = SampleTile(k.skin, k.skin_size, all, x * 6.4f, y * 6.4f);
-  const vf fine = SampleTile(k.detail, k.detail_size, all, x * 12.8f, y * 12.8f);
-  const vf rad = k.skin_albedo * (1 + k.skin_contrast * (0.15f * tx + 0.04f * fine)) * light;
+  constexpr float kScale = kDetailTexelsPerMm;
+  const vf tx = SampleTile(k.face_skin, k.skin_size, all, x * kScale, y * kScale);
+  const vf rad = k.skin_albedo * (1 + k.skin_contrast * tx) * light;
   std::memcpy(radiance, &rad, sizeof rad);
 }
 
 void Trace(const K& k, const float* dx_in, const float* dy_in, float* radiance_out,
            uint8_t* material_out) {
-  const EyeScene& s = *k.scene;
   constexpr float kInf = 1e30f;
   vf dxv, dyv;
   std::memcpy(&dxv, dx_in, sizeof dxv);
@@ -379,27 +470,11 @@ void Trace(const K& k, const float* dx_in, const float* dy_in, float* radiance_o
     const vi on_shell = may_hit_eye & sh.hit & (sh.near > 0) & (sh.near < t_surface);
     if (Any(on_shell)) {
       p_shell = Mul(sh.near, d);
-      const V3 r = Sub(p_shell, k.c);
-      const vf inv = 1 / Sqrt(Dot(r, r));
-      const vf Xs = Dot(r, k.hx) * inv, Ys = -Dot(r, k.hy) * inv;
-      // Cells without lashes (most of them) are skipped in lanes; the rest take LashCoverage.
-      constexpr float scale_x =
-          EyeScene::kLashCellsX / (EyeScene::kLashGridMax - EyeScene::kLashGridMin);
-      constexpr float scale_y =
-          EyeScene::kLashCellsY / (EyeScene::kLashGridMax - EyeScene::kLashGridMin);
-      const vi in_grid =
-          on_shell & (Xs >= float(EyeScene::kLashGridMin)) & (Xs <= float(EyeScene::kLashGridMax));
-      if (Any(in_grid)) {
-        vi cx = ToInt(Max((Xs - float(EyeScene::kLashGridMin)) * scale_x, Splat(0)));
-        vi cy = ToInt(Min(Max((Ys - float(EyeScene::kLashGridMin)) * scale_y, Splat(0)),
-                          Splat(EyeScene::kLashCellsY - 1)));
-        cx = cx > EyeScene::kLashCellsX - 1 ? vi{} + (EyeScene::kLashCellsX - 1) : cx;
-        const vi cell = cy * EyeScene::kLashCellsX + cx;
-        const int* start = k.lash_cell_start;
+      const LashCells cells = FindLashCells(k, p_shell, on_shell);
+      if (Any(cells.listed))
         for (int i = 0; i < L; ++i)
-          if (in_grid[i] && start[cell[i]] != start[cell[i] + 1])
-            lash_cov[i] = static_cast<float>(LashCoverage(s, Xs[i], Ys[i]));
-      }
+          if (cells.listed[i])
+            lash_cov[i] = LashCoverage(k, cells.X[i], cells.Y[i], cells.begin[i], cells.end[i]);
     }
   }
 
@@ -426,9 +501,9 @@ void Trace(const K& k, const float* dx_in, const float* dy_in, float* radiance_o
     albedo *= Y >= Yu ? 1 - upper_dark * ExpNeg((Y - Yu) * (R / 0.6f)) : Splat(1);
     albedo *= Y <= Yl ? 1 - lower_dark * ExpNeg((Yl - Y) * (R / 0.5f)) : Splat(1);
     const vf px = Dot(p_lid, k.hx), py = Dot(p_lid, k.hy);
-    const vf tx = SampleTile(k.skin, k.skin_size, lid_skin, px * 6.4f, py * 6.4f);
-    const vf fine = SampleTile(k.detail, k.detail_size, lid_skin, px * 12.8f, py * 12.8f);
-    albedo *= 1 + k.skin_contrast * (0.12f * tx + 0.04f * fine);
+    constexpr float kScale = kDetailTexelsPerMm;
+    albedo *= 1 + k.skin_contrast *
+                      SampleTile(k.lid_skin, k.skin_size, lid_skin, px * kScale, py * kScale);
     const vf rad = albedo * (Diffuse(k, p_lid, n) + k.ambient);
     radiance = lid_skin ? rad : radiance;
     material = lid_skin ? static_cast<int>(Material::kLid) : material;

@@ -1,6 +1,7 @@
 #include "sim/eye/procedural_texture.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace purkinje::sim {
 namespace {
@@ -91,6 +92,33 @@ IrisTexture MakeIris(uint64_t seed) {
 
 }  // namespace
 
+PaddedTile PadTile(const TileTexture& t) {
+  PaddedTile p;
+  p.size = t.size;
+  const int n = t.size, stride = p.stride();
+  p.v.resize(static_cast<size_t>(stride) * stride);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      p.v[static_cast<size_t>(j) * stride + i] = t.v[static_cast<size_t>(j % n) * n + i % n];
+  return p;
+}
+
+PaddedTile CombineTiles(const TileTexture& coarse, float w_coarse, const TileTexture& fine,
+                        float w_fine) {
+  const int n = 2 * coarse.size;
+  if (fine.size <= 0 || n % fine.size != 0)
+    throw std::invalid_argument("CombineTiles: fine.size must divide 2 * coarse.size");
+  TileTexture sum;
+  sum.size = n;
+  sum.v.resize(static_cast<size_t>(n) * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      sum.v[static_cast<size_t>(j) * n + i] =
+          w_coarse * coarse.Sample(0.5 * i, 0.5 * j) +
+          w_fine * fine.v[static_cast<size_t>(j % fine.size) * fine.size + i % fine.size];
+  return PadTile(sum);
+}
+
 std::shared_ptr<const EyeTextures> GetEyeTextures(uint64_t seed) {
   thread_local std::vector<std::pair<uint64_t, std::shared_ptr<const EyeTextures>>> cache;
   for (const auto& [s, t] : cache)
@@ -99,6 +127,19 @@ std::shared_ptr<const EyeTextures> GetEyeTextures(uint64_t seed) {
   t->skin = MakeTile(SplitMix64(seed ^ 0xA5A5), 256, 4, 4);
   t->detail = MakeTile(SplitMix64(seed ^ 0x5A5A), 256, 64, 2);
   t->iris = MakeIris(seed);
+  t->face_skin = CombineTiles(t->skin, static_cast<float>(kFaceSkinWeight), t->detail,
+                              static_cast<float>(kSkinDetailWeight));
+  t->lid_skin = CombineTiles(t->skin, static_cast<float>(kLidSkinWeight), t->detail,
+                             static_cast<float>(kSkinDetailWeight));
+  t->detail_padded = PadTile(t->detail);
+  {
+    const int nr = t->iris.n_rho, nt = t->iris.n_theta;
+    t->iris_padded.resize(static_cast<size_t>(nr) * (nt + 1));
+    for (int r = 0; r < nr; ++r)
+      for (int a = 0; a <= nt; ++a)
+        t->iris_padded[static_cast<size_t>(r) * (nt + 1) + a] =
+            t->iris.v[static_cast<size_t>(r) * nt + a % nt];
+  }
   if (cache.size() >= 4) cache.erase(cache.begin());
   cache.emplace_back(seed, t);
   return t;

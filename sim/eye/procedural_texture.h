@@ -58,10 +58,54 @@ struct IrisTexture {
   }
 };
 
+/// A TileTexture laid out for SIMD bilinear lookups (packet_tracer.h): size x size texels
+/// stored with stride size + 1, the first column repeated after the last and the first row
+/// after the last. A lookup at wrapped texel (ix, iy) reads v[iy * stride + ix] and its right
+/// neighbour, and the same pair one row down: two adjacent floats each, never wrapping.
+struct PaddedTile {
+  int size = 0;          // power of two
+  std::vector<float> v;  // (size + 1) * (size + 1)
+  int stride() const { return size + 1; }
+  /// Same value as TileTexture::Sample of the texture it was made from.
+  float Sample(double x, double y) const {
+    const int fx = FloorToInt(x), fy = FloorToInt(y);
+    const int mask = size - 1;
+    const float tx = static_cast<float>(x - fx), ty = static_cast<float>(y - fy);
+    const float* r0 = &v[static_cast<size_t>(fy & mask) * stride() + (fx & mask)];
+    const float* r1 = r0 + stride();
+    return (1 - ty) * ((1 - tx) * r0[0] + tx * r0[1]) + ty * ((1 - tx) * r1[0] + tx * r1[1]);
+  }
+};
+
+/// `t` padded (same texels).
+PaddedTile PadTile(const TileTexture& t);
+
+/// One texture of 2 * coarse.size texels whose bilinear sample at (x, y) is
+/// w_coarse * coarse.Sample(x / 2, y / 2) + w_fine * fine.Sample(x, y), exactly up to float
+/// rounding: each texel cell of the result lies inside one cell of `coarse`, where coarse's
+/// bilinear interpolant is itself bilinear in (x, y), so interpolating its values at the
+/// result's texels reproduces it. (Why: the skin shading sums two textures at scales 1 : 2;
+/// one lookup instead of two.) Throws std::invalid_argument unless fine.size divides
+/// 2 * coarse.size.
+PaddedTile CombineTiles(const TileTexture& coarse, float w_coarse, const TileTexture& fine,
+                        float w_fine);
+
+// How the renderer applies the skin textures (eye_scene.cc, packet_tracer_lanes.inc): texture
+// coordinates are head-frame x, y in mm times these scales, and the albedo is modulated by
+// 1 + contrast * (weight * skin + kSkinDetailWeight * detail).
+constexpr double kSkinTexelsPerMm = 6.4, kDetailTexelsPerMm = 12.8;
+constexpr double kFaceSkinWeight = 0.15, kLidSkinWeight = 0.12, kSkinDetailWeight = 0.04;
+
 struct EyeTextures {
   TileTexture skin;    // multi-octave noise, 256 texels
   TileTexture detail;  // fine noise (pores, sclera vessels), 256 texels
   IrisTexture iris;
+  // The packet tracer's copies: padded, and for the skin with the shading weights folded in
+  // (CombineTiles, sampled at kDetailTexelsPerMm).
+  PaddedTile face_skin;   // kFaceSkinWeight skin + kSkinDetailWeight detail
+  PaddedTile lid_skin;    // kLidSkinWeight skin + kSkinDetailWeight detail
+  PaddedTile detail_padded;
+  std::vector<float> iris_padded;  // n_rho x (n_theta + 1), column 0 repeated at the end
 };
 
 /// Textures for `seed` (cached per thread; cheap to call per frame).

@@ -28,13 +28,23 @@ struct RayTable {
   /// The same rounded to float, for the single-precision packet tracer (packet_tracer.h).
   std::vector<float> center_xf, center_yf;
 
+  /// The corner directions of one pixel, for many directions inside it.
+  struct PixelCorners {
+    double x00, x10, x01, x11, y00, y10, y01, y11;
+    /// Ray direction (x/z, y/z, 1) at fractional position (fu, fv) in [0,1]^2 in the pixel.
+    void Direction(double fu, double fv, double* dx, double* dy) const {
+      *dx = (1 - fv) * ((1 - fu) * x00 + fu * x10) + fv * ((1 - fu) * x01 + fu * x11);
+      *dy = (1 - fv) * ((1 - fu) * y00 + fu * y10) + fv * ((1 - fu) * y01 + fu * y11);
+    }
+  };
+  PixelCorners Corners(int u, int v) const {
+    const int i = v * stride + u;
+    return {x[i], x[i + 1], x[i + stride], x[i + stride + 1],
+            y[i], y[i + 1], y[i + stride], y[i + stride + 1]};
+  }
   /// Ray direction (x/z, y/z, 1) at fractional position (fu, fv) in [0,1]^2 inside pixel (u, v).
   void Direction(int u, int v, double fu, double fv, double* dx, double* dy) const {
-    const int i = v * stride + u;
-    const double x00 = x[i], x10 = x[i + 1], x01 = x[i + stride], x11 = x[i + stride + 1];
-    const double y00 = y[i], y10 = y[i + 1], y01 = y[i + stride], y11 = y[i + stride + 1];
-    *dx = (1 - fv) * ((1 - fu) * x00 + fu * x10) + fv * ((1 - fu) * x01 + fu * x11);
-    *dy = (1 - fv) * ((1 - fu) * y00 + fu * y10) + fv * ((1 - fu) * y01 + fu * y11);
+    Corners(u, v).Direction(fu, fv, dx, dy);
   }
   /// Corner direction (x/z, y/z) of corner (i, j), i in [0, width], j in [0, height].
   void CornerDirection(int i, int j, double* dx, double* dy) const {
