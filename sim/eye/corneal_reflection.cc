@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/eye/replayed_bisection.h"
+
 namespace purkinje::sim {
 
 std::optional<SpecularPoint> SolveSphereReflection(const Eigen::Vector3d& c, double R,
@@ -36,13 +38,17 @@ std::optional<SpecularPoint> SolveSphereReflection(const Eigen::Vector3d& c, dou
   };
   double lo = 0, hi = phi_light;
   Eigen::Vector3d P, n;
-  for (int it = 0; it < 64; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (f(mid, &P, &n) > 0)
-      lo = mid;
-    else
-      hi = mid;
-  }
+  // 64 halvings reach the last bit: the result is where the rounded sign of f flips. The same
+  // halvings, evaluating f only near the root (replayed_bisection.h), give that same double at
+  // a fraction of the cost. The secant estimate wants a residual increasing through the root:
+  // -f. f(lo) > 0 and f(hi) <= 0 settle the ends (expected; the plain loop never evaluated them).
+  auto h = [&](double th) { return -f(th, &P, &n); };
+  const double f_lo = f(lo, &P, &n), f_hi = f(hi, &P, &n);
+  const bool bracketed = f_lo > 0 && f_hi <= 0;  // else: every midpoint evaluated
+  const BisectionWindow window =
+      bracketed ? SecantWindow(lo, -f_lo, hi, -f_hi, h) : BisectionWindow{};
+  ReplayBisection(&lo, &hi, 64, window, /*lo_is_lower=*/f_lo > 0, /*hi_is_upper=*/f_hi <= 0,
+                  [&](double mid) { return f(mid, &P, &n) > 0; });
   f(0.5 * (lo + hi), &P, &n);
   const Eigen::Vector3d a = (L - P).normalized(), b = (C - P).normalized();
   if (a.dot(n) <= 0 || b.dot(n) <= 0) return std::nullopt;  // grazing / self-occluded

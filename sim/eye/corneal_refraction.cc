@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/eye/replayed_bisection.h"
+
 namespace purkinje::sim {
 
 std::optional<RefractionPoint> SolveSphereRefraction(const Eigen::Vector3d& c, double R, double n1,
@@ -33,7 +35,7 @@ std::optional<RefractionPoint> SolveSphereRefraction(const Eigen::Vector3d& c, d
   Eigen::Vector3d P, n;
   // Bracket the first sign change on a coarse grid, then bisect.
   constexpr int kGrid = 32;
-  double lo = 0, hi = -1;
+  double lo = 0, hi = -1, g_hi = 0;
   double prev = g(0, &P, &n);
   for (int i = 1; i <= kGrid; ++i) {
     const double th = theta_max * (1 - 1e-9) * i / kGrid;
@@ -41,18 +43,20 @@ std::optional<RefractionPoint> SolveSphereRefraction(const Eigen::Vector3d& c, d
     if (prev <= 0 && gi > 0) {
       lo = theta_max * (1 - 1e-9) * (i - 1) / kGrid;
       hi = th;
+      g_hi = gi;
       break;
     }
     prev = gi;
   }
   if (hi < 0) return std::nullopt;
-  for (int it = 0; it < 60; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    if (g(mid, &P, &n) <= 0)
-      lo = mid;
-    else
-      hi = mid;
-  }
+  // 60 halvings of the grid cell (~0.04 rad) reach the last bit: the result is where the rounded
+  // sign of g flips, which depends on the halvings' path. The same halvings, evaluating g only
+  // near the root (replayed_bisection.h), give that same double at a fraction of the cost; the
+  // grid's g(lo) <= 0 < g(hi) start the secant estimate and settle both ends.
+  auto gv = [&](double th) { return g(th, &P, &n); };
+  const BisectionWindow window = SecantWindow(lo, prev, hi, g_hi, gv);
+  ReplayBisection(&lo, &hi, 60, window, /*lo_is_lower=*/true, /*hi_is_upper=*/true,
+                  [&](double mid) { return g(mid, &P, &n) <= 0; });
   g(0.5 * (lo + hi), &P, &n);
   RefractionPoint r;
   r.point_mm = P;
