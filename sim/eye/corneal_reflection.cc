@@ -30,7 +30,9 @@ std::optional<SpecularPoint> SolveSphereReflection(const Eigen::Vector3d& c, dou
   // in-plane tangent: zero when the tangential components cancel, i.e. the normal bisects the
   // angle between a and b (law of reflection). f(0) > 0 (P faces the camera, light off to +w)
   // and f(phi_light) < 0, and f is monotone in between for a convex mirror: bisection.
+  double last_th = NAN;  // the angle *P, *n were last evaluated at
   auto f = [&](double th, Eigen::Vector3d* P, Eigen::Vector3d* n) {
+    last_th = th;
     *n = std::cos(th) * u + std::sin(th) * w;
     *P = c + R * *n;
     const Eigen::Vector3d t = -std::sin(th) * u + std::cos(th) * w;
@@ -49,7 +51,8 @@ std::optional<SpecularPoint> SolveSphereReflection(const Eigen::Vector3d& c, dou
       bracketed ? SecantWindow(lo, -f_lo, hi, -f_hi, h) : BisectionWindow{};
   ReplayBisection(&lo, &hi, 64, window, /*lo_is_lower=*/f_lo > 0, /*hi_is_upper=*/f_hi <= 0,
                   [&](double mid) { return f(mid, &P, &n) > 0; });
-  f(0.5 * (lo + hi), &P, &n);
+  // The specular point at the final angle (often the one just evaluated: the same P, n).
+  if (const double th = 0.5 * (lo + hi); th != last_th) f(th, &P, &n);
   const Eigen::Vector3d a = (L - P).normalized(), b = (C - P).normalized();
   if (a.dot(n) <= 0 || b.dot(n) <= 0) return std::nullopt;  // grazing / self-occluded
   SpecularPoint s;

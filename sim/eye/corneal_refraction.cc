@@ -26,7 +26,9 @@ std::optional<RefractionPoint> SolveSphereRefraction(const Eigen::Vector3d& c, d
   // n2 sin r). g(0) < 0 (normal incidence, target off to +w); it rises as the entry point
   // moves towards the limb theta_max where the camera ray grazes the sphere.
   const double theta_max = std::acos(R / dc);
+  double last_th = NAN;  // the angle *P, *n were last evaluated at
   auto g = [&](double th, Eigen::Vector3d* P, Eigen::Vector3d* n) {
+    last_th = th;
     *n = std::cos(th) * u + std::sin(th) * w;
     *P = c + R * *n;
     const Eigen::Vector3d t = -std::sin(th) * u + std::cos(th) * w;
@@ -57,7 +59,8 @@ std::optional<RefractionPoint> SolveSphereRefraction(const Eigen::Vector3d& c, d
   const BisectionWindow window = SecantWindow(lo, prev, hi, g_hi, gv);
   ReplayBisection(&lo, &hi, 60, window, /*lo_is_lower=*/true, /*hi_is_upper=*/true,
                   [&](double mid) { return g(mid, &P, &n) <= 0; });
-  g(0.5 * (lo + hi), &P, &n);
+  // The entry point at the final angle (often the one just evaluated: the same P, n).
+  if (const double th = 0.5 * (lo + hi); th != last_th) g(th, &P, &n);
   RefractionPoint r;
   r.point_mm = P;
   r.normal = n;

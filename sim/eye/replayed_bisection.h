@@ -62,17 +62,20 @@ void ReplayBisection(double* lo, double* hi, int steps, const BisectionWindow& w
 /// superlinearly to an estimate x, stopping once a step is below a quarter of the noise margin
 /// m: 2e-14 (rad here), more where h is flat (its rounding error, ~1e-15, over its slope), so
 /// that beyond the margin |h| exceeds its rounding error tenfold or more. The estimate is then
-/// confirmed by evaluating h(x - m) <= 0 < h(x + m), and the window is [x - 2m, x + 2m];
-/// unconfirmed, it is the evaluated bracket widened by m. Without a valid starting bracket
+/// confirmed by evaluating h(x - m) <= 0 < h(x + m) (or an end of the evaluated bracket closer
+/// to x), and the window is that confirmed bracket widened by m; unconfirmed, it is the
+/// evaluated bracket widened by m. Without a valid starting bracket
 /// (ha > 0 or hb <= 0, non-finite values, a flat h) the whole line is the window: every midpoint
 /// is then evaluated, as in the plain loop.
 template <class H>
 BisectionWindow SecantWindow(double a, double ha, double b, double hb, H&& h, int max_evals = 40) {
   const BisectionWindow everything;
   if (!(ha <= 0 && hb > 0 && a < b && std::isfinite(ha) && std::isfinite(hb))) return everything;
-  const double slope = (hb - ha) / (b - a);  // the bracket's mean slope, for the margin
-  if (!(slope > 1e-6)) return everything;    // too flat to trust: evaluate everything
-  const double m = std::max(2e-14, 1e-14 / slope);
+  // The margin follows the smallest slope seen: the bracket's mean slope, then the secant slopes
+  // near the root (over steps of 1e-9 or more, where h is far above its rounding error).
+  double slope = (hb - ha) / (b - a);
+  if (!(slope > 1e-6)) return everything;  // too flat to trust: evaluate everything
+  double m = std::max(2e-14, 1e-14 / slope);
   int evals = 0;
   // Secant from the bracket's ends; (x0, h0) the older iterate, (x1, h1) the newer.
   double x0 = a, h0 = ha, x1 = b, h1 = hb;
@@ -87,18 +90,30 @@ BisectionWindow SecantWindow(double a, double ha, double b, double hb, H&& h, in
     else
       b = x, hb = hx;
     const double step = std::abs(x - x1);
+    if (step >= 1e-9) {
+      const double local = (hx - h1) / (x - x1);
+      if (!(local > 1e-6)) return everything;  // flat or turning near the root
+      if (local < slope) slope = local, m = std::max(2e-14, 1e-14 / slope);
+    }
     x0 = x1, h0 = h1, x1 = x, h1 = hx;
     if (step < 0.25 * m || hx == 0 || b - a < m) break;
   }
-  if (evals + 2 <= max_evals && h(x1 - m) <= 0 && h(x1 + m) > 0) {
-    BisectionWindow w;
-    w.lower_below = x1 - 2 * m;
-    w.upper_above = x1 + 2 * m;
-    return w;
+  // Confirm h <= 0 at or below x1 - m and h > 0 at or above x1 + m; an end of the evaluated
+  // bracket already within m of x1 (x1 itself is one of them) needs no further evaluation.
+  double lower = a, upper = b;
+  bool confirmed = true;
+  if (lower < x1 - m) {
+    confirmed = evals++ < max_evals && h(x1 - m) <= 0;
+    lower = x1 - m;
   }
+  if (confirmed && upper > x1 + m) {
+    confirmed = evals++ < max_evals && h(x1 + m) > 0;
+    upper = x1 + m;
+  }
+  if (!confirmed) lower = a, upper = b;
   BisectionWindow w;
-  w.lower_below = a - m;
-  w.upper_above = b + m;
+  w.lower_below = lower - m;
+  w.upper_above = upper + m;
   return w;
 }
 

@@ -286,7 +286,7 @@ TEST(TruthSolverEquivalence, RandomGeometriesAreBitIdentical) {
     return v.normalized();
   };
   Tally t;
-  for (int k = 0; k < 3000; ++k) {
+  for (int k = 0; k < 20000; ++k) {
     const double R = 6.5 + 2.5 * (0.5 + 0.5 * U(rng));
     const Eigen::Vector3d C = Eigen::Vector3d::Zero();
     const Eigen::Vector3d c = (12 + 40 * (0.5 + 0.5 * U(rng))) * unit();
