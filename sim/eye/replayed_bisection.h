@@ -8,9 +8,12 @@
 // their result is the double where the rounded sign of the residual flips, which depends on the
 // path the bisection took through the noisy last bits; another root finder would land a few ulps
 // away and move the golden truth. Here a cheap superlinear estimate (a bracketed secant iteration)
-// first locates the root to ~1e-14; every midpoint farther than a noise margin from that
-// bracket has a sign the residual cannot get wrong, so its decision is taken without evaluating
-// it, and the loop walks exactly the same midpoints to exactly the same end.
+// first locates the root to ~1e-14 and confirms it by a tight evaluated bracket; a midpoint
+// farther than a noise margin from that bracket has a sign the residual's rounding error cannot
+// flip (for a residual monotone about its root, as the solvers' are: its slope times the margin
+// is ten or more times that error), so its decision is taken without evaluating it, and the loop
+// walks exactly the same midpoints to exactly the same end. The assumption is checked, not just
+// argued: truth_solver_equivalence_test.cc compares the solvers with the plain loop bit for bit.
 #pragma once
 
 #include <algorithm>
