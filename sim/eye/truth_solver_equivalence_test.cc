@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/ellipse.h"
 #include "sim/eye/corneal_reflection.h"
 #include "sim/eye/corneal_refraction.h"
 #include "sim/eye/eye_ground_truth.h"
@@ -198,6 +199,74 @@ void CheckScene(const EyeScene& s, const CameraIntrinsics& cam, Tally* t) {
   }
 }
 
+// For a spherical cornea without spectacles the pupil and glint truth are the camera's
+// projections of the sphere solvers' points: rebuilt here from the reference solvers, they must
+// equal ComputeGroundTruth's figures exactly (which also shows CheckScene enumerates the calls
+// ComputeGroundTruth really makes). Returns the largest difference, px.
+double CompareTruthWithReference(const EyeScene& s, const CameraIntrinsics& cam, double blink,
+                                 const std::string& name) {
+  const EyePose& e = s.pose;
+  const Eigen::Vector3d c = e.cornea.center_mm(), C = Eigen::Vector3d::Zero();
+  const double R = e.cornea.radius_mm();
+  RenderOptions opt;
+  const GroundTruth gt = ComputeGroundTruth(s, cam, blink, opt);
+  double max_px = 0;
+  auto diff = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const double d = (a - b).cwiseAbs().maxCoeff();
+    max_px = std::max(max_px, d);
+    return d;
+  };
+  auto image = [&](const Eigen::Vector3d& target) -> std::optional<Eigen::Vector2d> {
+    const auto rp = ReferenceRefraction(c, R, 1.0, s.n_cornea, C, target);
+    return rp ? cam.Project(rp->point_mm) : std::nullopt;
+  };
+  if (const auto pc = image(e.pupil_center_mm)) {
+    EXPECT_EQ(diff(*pc, gt.truth.pupil_center_px), 0.0) << name << " pupil centre";
+  }
+  std::vector<Eigen::Vector2d> boundary;
+  const Eigen::Vector3d e1 = e.R_cam_from_eye.col(0), e2 = e.R_cam_from_eye.col(1);
+  for (int i = 0; i < 180; ++i) {
+    const double a = 2 * M_PI * i / 180;
+    if (const auto uv =
+            image(e.pupil_center_mm + e.pupil_radius_mm * (std::cos(a) * e1 + std::sin(a) * e2)))
+      boundary.push_back(*uv);
+  }
+  const auto el = FitEllipse(boundary);
+  EXPECT_TRUE(el.has_value()) << name;
+  if (el) {
+    const Ellipse& g = gt.truth.pupil_ellipse;
+    EXPECT_EQ(diff({el->cx, el->cy}, {g.cx, g.cy}), 0.0) << name << " pupil ellipse centre";
+    EXPECT_EQ(diff({el->a, el->b}, {g.a, g.b}), 0.0) << name << " pupil ellipse axes";
+    EXPECT_EQ(el->angle_deg, g.angle_deg) << name << " pupil ellipse angle";
+  }
+  size_t spot = 0;
+  for (size_t i = 0; i < s.leds.size(); ++i) {
+    const SceneLight& l = s.leds[i];
+    const auto sp = ReferenceReflection(c, R, l.position_mm, C);
+    const auto uv = sp ? cam.Project(sp->point_mm) : std::nullopt;
+    if (!uv) continue;
+    EXPECT_EQ(diff(*uv, gt.truth.glints[i].px), 0.0) << name << " glint " << l.id;
+    if (!gt.truth.glints[i].visible) continue;
+    // Its footprint: the rim points reflected and projected the same way.
+    EXPECT_LT(spot, gt.spots.size()) << name;
+    if (spot >= gt.spots.size()) break;
+    const GlintSpot& g = gt.spots[spot++];
+    const auto rim = EqualAreaRimPoints(l.position_mm, l.direction, l.radius_mm);
+    EXPECT_TRUE(g.footprint_from_rim) << name << " " << l.id;
+    EXPECT_EQ(g.footprint_px.size(), rim.size()) << name << " " << l.id;
+    for (size_t k = 0; k < rim.size() && k < g.footprint_px.size(); ++k) {
+      const auto sq = ReferenceReflection(c, R, rim[k], C);
+      const auto uq = sq ? cam.Project(sq->point_mm) : std::nullopt;
+      EXPECT_TRUE(uq.has_value()) << name;
+      if (uq) {
+        EXPECT_EQ(diff(*uq, g.footprint_px[k]), 0.0) << name << " footprint " << l.id;
+      }
+    }
+  }
+  EXPECT_GT(spot, 0u) << name << ": no visible glint compared";
+  return max_px;
+}
+
 TEST(TruthSolverEquivalence, EveryGroundTruthSolverCallIsBitIdenticalOnTheScenes) {
   struct Case {
     std::string name;
@@ -250,6 +319,7 @@ TEST(TruthSolverEquivalence, EveryGroundTruthSolverCallIsBitIdenticalOnTheScenes
   }
   add("half_closed_lid").state.blink = 0.5;
   Tally total;
+  int truth_compared = 0;
   for (const Case& k : cases) {
     EyeRig rig = testing::V3Rig();
     if (k.distorted) {
@@ -262,6 +332,11 @@ TEST(TruthSolverEquivalence, EveryGroundTruthSolverCallIsBitIdenticalOnTheScenes
     const EyeScene scene = PrepareEyeScene(rig, k.anatomy, k.side, k.state, opt);
     Tally t;
     CheckScene(scene, rig.camera, &t);
+    if (scene.pose.cornea.IsSphere() && !scene.lens) {
+      t.max_px =
+          std::max(t.max_px, CompareTruthWithReference(scene, rig.camera, k.state.blink, k.name));
+      ++truth_compared;
+    }
     EXPECT_EQ(t.mismatches, 0) << k.name;
     EXPECT_GT(t.refraction, 180) << k.name;
     total.refraction += t.refraction;
@@ -270,10 +345,12 @@ TEST(TruthSolverEquivalence, EveryGroundTruthSolverCallIsBitIdenticalOnTheScenes
     total.max_px = std::max(total.max_px, t.max_px);
   }
   std::printf(
-      "truth solvers on %zu scenes: %d refraction and %d reflection calls, %d differ, max image "
-      "difference %.3g px\n",
-      cases.size(), total.refraction, total.reflection, total.mismatches, total.max_px);
+      "truth solvers on %zu scenes: %d refraction and %d reflection calls, %d differ; truth of %d "
+      "scenes rebuilt from the reference: max difference %.3g px\n",
+      cases.size(), total.refraction, total.reflection, total.mismatches, truth_compared,
+      total.max_px);
   EXPECT_EQ(total.max_px, 0.0);
+  EXPECT_GE(truth_compared, 4);
 }
 
 TEST(TruthSolverEquivalence, RandomGeometriesAreBitIdentical) {
