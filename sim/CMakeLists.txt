@@ -1,5 +1,11 @@
 # sim/: synthetic IR eyes, subjects, console, endoscope and dVRK with exact ground truth.
 purkinje_add_library(NAME purkinje_sim DIR ${CMAKE_CURRENT_SOURCE_DIR} DEPS purkinje_core)
+# GCC 12 warns (-W[maybe-]uninitialized) inside its own AVX-512 intrinsic headers, on the
+# self-initialised _mm512_undefined_* operands of unmasked intrinsics, once they are inlined
+# into the packet tracer's AVX-512 kernels: a false positive, silenced for that file only.
+set_source_files_properties(
+  eye/packet_tracer_avx512.cc PROPERTIES COMPILE_OPTIONS
+                                         "-Wno-uninitialized;-Wno-maybe-uninitialized")
 
 # The endoscope view (sim/endoscope/) renders off-screen with OSMesa (llvmpipe) and loads its
 # meshes with assimp. Debian: libosmesa6-dev, libassimp-dev.

@@ -67,7 +67,13 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     float cell_frac[kStep];
     for (int l = 0; l < kStep; ++l) cell_frac[l] = static_cast<float>(l) / kStep;
     thread_local std::vector<int> pending;
+    thread_local std::vector<float> pending_x, pending_y, pending_rad;
+    thread_local std::vector<uint8_t> pending_mat;
     pending.resize(W);
+    pending_x.resize(W);
+    pending_y.resize(W);
+    pending_rad.resize(W);
+    pending_mat.resize(W);
     for (int v = 0; v < H; ++v) {
       float* row = out.irradiance.ptr<float>(v);
       uint8_t* mrow = &material[static_cast<size_t>(v) * W];
@@ -129,19 +135,15 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
           }
         }
       }
-      for (int i0 = 0; i0 < n_pending; i0 += kLanes) {
-        float px[kLanes], py[kLanes], rad[kLanes];
-        uint8_t mat[kLanes];
-        for (int l = 0; l < kLanes; ++l) {
-          const int u = pending[std::min(i0 + l, n_pending - 1)];
-          px[l] = row_x[u];
-          py[l] = row_y[u];
-        }
-        packets->Trace(px, py, rad, mat);
-        for (int l = 0; l < kLanes && i0 + l < n_pending; ++l) {
-          row[pending[i0 + l]] = rad[l];
-          mrow[pending[i0 + l]] = mat[l];
-        }
+      for (int i = 0; i < n_pending; ++i) {
+        pending_x[i] = row_x[pending[i]];
+        pending_y[i] = row_y[pending[i]];
+      }
+      packets->TraceMany(pending_x.data(), pending_y.data(), n_pending, pending_rad.data(),
+                         pending_mat.data());
+      for (int i = 0; i < n_pending; ++i) {
+        row[pending[i]] = pending_rad[i];
+        mrow[pending[i]] = pending_mat[i];
       }
     }
   } else {
@@ -253,17 +255,19 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     const size_t n_samples = sx.size();
     srad.resize(n_samples);
     if (packets) {
-      for (size_t i0 = 0; i0 < n_samples; i0 += kLanes) {
-        float px[kLanes], py[kLanes], rad[kLanes];
-        uint8_t mat[kLanes];
-        for (int l = 0; l < kLanes; ++l) {
-          const size_t i = std::min(i0 + l, n_samples - 1);
-          px[l] = static_cast<float>(sx[i]);
-          py[l] = static_cast<float>(sy[i]);
-        }
-        packets->Trace(px, py, rad, mat);
-        for (int l = 0; l < kLanes && i0 + l < n_samples; ++l) srad[i0 + l] = rad[l];
+      thread_local std::vector<float> fx, fy, frad;
+      thread_local std::vector<uint8_t> fmat;
+      fx.resize(n_samples);
+      fy.resize(n_samples);
+      frad.resize(n_samples);
+      fmat.resize(n_samples);
+      for (size_t i = 0; i < n_samples; ++i) {
+        fx[i] = static_cast<float>(sx[i]);
+        fy[i] = static_cast<float>(sy[i]);
       }
+      packets->TraceMany(fx.data(), fy.data(), static_cast<int>(n_samples), frad.data(),
+                         fmat.data());
+      for (size_t i = 0; i < n_samples; ++i) srad[i] = frad[i];
     } else {
       for (size_t i = 0; i < n_samples; ++i)
         srad[i] = TraceRay(scene, Eigen::Vector3d(sx[i], sy[i], 1.0), options).radiance;

@@ -6,7 +6,11 @@
 // Re-recorded (image hashes only; truth unchanged) when glints became the images of the LED
 // discs (glint_footprint.h) instead of round paraxial discs, and the plain image's hash again
 // when camera rays moved to the single-precision packet tracer (packet_tracer.h; the
-// spectacle scene still takes the double-precision TraceRay, and its hash did not change).
+// spectacle scene still takes the double-precision TraceRay, and its hash did not change),
+// and the plain image's hash once more when the packet tracer's skin textures were folded into
+// one padded lookup (procedural_texture.h CombineTiles), its lash coverage went to float and
+// the face-skin pass took the ring between the lash shell and the lid sphere (truth and the
+// glasses scene unchanged; the ground-truth solvers' speed-up left every bit of the truth).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -54,7 +58,7 @@ TEST(EyeRendererGolden, SphericalCorneaImageAndTruthUnchanged) {
   st.gaze_pitch_deg = 3;
   const EyeRender plain =
       RenderEye(rig, testing::TypicalAnatomy(), EyeSide::kRight, st, RenderOptions{}, 5);
-  Check("plain", plain, 0xb9203ff1975d3a07ull, 0x7f1b2b6c256151e8ull);
+  Check("plain", plain, 0x39b9c4a127ca21eaull, 0x7f1b2b6c256151e8ull);
 
   // Spectacles and the fourth Purkinje image: the Newton paths through the lens and the eye.
   EyeAnatomy a = testing::TypicalAnatomy();

@@ -1,5 +1,6 @@
 #include "sim/eye/packet_tracer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #define PURKINJE_PACKET_NS packet_sse
 #define PURKINJE_PACKET_LANES 4
 #define PURKINJE_PACKET_AVX2 0
+#define PURKINJE_PACKET_AVX512 0
 #include "sim/eye/packet_tracer_lanes.inc"
 
 namespace purkinje::sim {
@@ -28,8 +30,11 @@ struct PacketTracer::Constants : packet_internal::PacketConstants {
   std::vector<packet_internal::PacketLash> lash_storage;
 };
 
-PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
-    : scene_(s), avx2_(allow_avx2 && packet_avx2::Available()) {
+PacketTracer::PacketTracer(const EyeScene& s, Simd widest) : scene_(s) {
+  if (widest >= Simd::kAvx512 && packet_avx512::Available())
+    simd_ = Simd::kAvx512;
+  else if (widest >= Simd::kAvx2 && packet_avx2::Available())
+    simd_ = Simd::kAvx2;
   if (!Supports(s))
     throw std::invalid_argument("PacketTracer: scenes with a spectacle lens are not covered");
   auto k = std::make_unique<Constants>();
@@ -140,17 +145,43 @@ PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
 
 PacketTracer::~PacketTracer() = default;
 
-// kLanes rays: one AVX2 kernel call or two SSE ones (identical bits either way).
+// kLanes rays: one AVX2 kernel call or two SSE ones (identical bits either way; the AVX-512
+// kernel is only used for TraceMany's full packets of 16).
 void PacketTracer::Trace(const float* dx, const float* dy, float* radiance,
                          uint8_t* material) const {
   static_assert(kLanes == packet_avx2::kLanes && kLanes == 2 * packet_sse::kLanes);
-  if (avx2_) return packet_avx2::Trace(*k_, dx, dy, radiance, material);
+  if (simd_ != Simd::kSse) return packet_avx2::Trace(*k_, dx, dy, radiance, material);
   packet_sse::Trace(*k_, dx, dy, radiance, material);
   packet_sse::Trace(*k_, dx + 4, dy + 4, radiance + 4, material + 4);
 }
 
+void PacketTracer::TraceMany(const float* dx, const float* dy, int n, float* radiance,
+                             uint8_t* material) const {
+  int i = 0;
+  if (simd_ == Simd::kAvx512) {
+    constexpr int kWide = packet_avx512::kLanes;
+    for (; i + kWide <= n; i += kWide)
+      packet_avx512::Trace(*k_, dx + i, dy + i, radiance + i, material + i);
+  }
+  for (; i + kLanes <= n; i += kLanes) Trace(dx + i, dy + i, radiance + i, material + i);
+  if (i < n) {
+    // The tail: padded with copies of the last ray.
+    float px[kLanes], py[kLanes], rad[kLanes];
+    uint8_t mat[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      px[l] = dx[std::min(i + l, n - 1)];
+      py[l] = dy[std::min(i + l, n - 1)];
+    }
+    Trace(px, py, rad, mat);
+    for (int l = 0; i + l < n; ++l) {
+      radiance[i + l] = rad[l];
+      material[i + l] = mat[l];
+    }
+  }
+}
+
 unsigned PacketTracer::MissesEyeRegion(const float* dx, const float* dy) const {
-  if (avx2_) return packet_avx2::MissesEyeRegion(*k_, dx, dy);
+  if (simd_ != Simd::kSse) return packet_avx2::MissesEyeRegion(*k_, dx, dy);
   const unsigned low = packet_sse::MissesEyeRegion(*k_, dx, dy);
   const unsigned high = packet_sse::MissesEyeRegion(*k_, dx + 4, dy + 4);
   return low | high << 4;
@@ -159,7 +190,7 @@ unsigned PacketTracer::MissesEyeRegion(const float* dx, const float* dy) const {
 void PacketTracer::FaceRadiance(const float* fraction, const FaceSpan& span,
                                 float* radiance) const {
   const float s[6] = {span.light0, span.light1, span.x0_mm, span.x1_mm, span.y0_mm, span.y1_mm};
-  if (avx2_) return packet_avx2::FaceRadiance(*k_, fraction, s, radiance);
+  if (simd_ != Simd::kSse) return packet_avx2::FaceRadiance(*k_, fraction, s, radiance);
   packet_sse::FaceRadiance(*k_, fraction, s, radiance);
   packet_sse::FaceRadiance(*k_, fraction + 4, s, radiance + 4);
 }

@@ -28,13 +28,16 @@ class PacketTracer {
   /// True when the packet tracer covers the scene (no spectacle lens).
   static bool Supports(const EyeScene& scene) { return !scene.lens.has_value(); }
 
+  /// Which kernels run: 4 SSE lanes (baseline x86-64), 8 AVX2 lanes, 16 AVX-512 lanes. All
+  /// give the same bits (element-wise IEEE single precision, no FMA).
+  enum class Simd { kSse, kAvx2, kAvx512 };
+
   /// Prepares the frame's constants in float. `scene` must outlive the tracer (its textures and
-  /// lashes are used in place). Uses 8-lane AVX2 kernels when the CPU has AVX2 and
-  /// `allow_avx2`, else 4-lane SSE ones; both give the same bits. Throws std::invalid_argument
-  /// if !Supports(scene).
-  explicit PacketTracer(const EyeScene& scene, bool allow_avx2 = true);
-  /// True when the AVX2 kernels are in use.
-  bool UsesAvx2() const { return avx2_; }
+  /// lashes are used in place). Uses the widest kernels the CPU runs, up to `widest`. Throws
+  /// std::invalid_argument if !Supports(scene).
+  explicit PacketTracer(const EyeScene& scene, Simd widest = Simd::kAvx512);
+  /// The kernels in use.
+  Simd simd() const { return simd_; }
   ~PacketTracer();
   PacketTracer(const PacketTracer&) = delete;
   PacketTracer& operator=(const PacketTracer&) = delete;
@@ -43,6 +46,9 @@ class PacketTracer {
   /// camera frame (x/z, y/z of undistorted normalised coordinates). Writes each ray's radiance
   /// (as TraceRay(...).radiance) and its Material as uint8_t.
   void Trace(const float* dx, const float* dy, float* radiance, uint8_t* material) const;
+  /// The same for n >= 0 rays, in packets of the kernels' width (16 with AVX-512).
+  void TraceMany(const float* dx, const float* dy, int n, float* radiance,
+                 uint8_t* material) const;
 
   /// Bit i set where camera ray (dx[i], dy[i], 1) can see only the face skin, i.e. where Trace
   /// would shade it as bare face: rays that cannot reach the lash shell (RayMissesEyeRegion in
@@ -65,7 +71,7 @@ class PacketTracer {
  private:
   const EyeScene& scene_;
   std::unique_ptr<const Constants> k_;
-  bool avx2_ = false;  // run the 8-lane AVX2 kernels (else two 4-lane SSE calls)
+  Simd simd_ = Simd::kSse;
 };
 
 }  // namespace purkinje::sim

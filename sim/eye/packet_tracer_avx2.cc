@@ -15,6 +15,7 @@
 #define PURKINJE_PACKET_NS packet_avx2
 #define PURKINJE_PACKET_LANES 8
 #define PURKINJE_PACKET_AVX2 1
+#define PURKINJE_PACKET_AVX512 0
 #include "sim/eye/packet_tracer_lanes.inc"
 #pragma GCC pop_options
 

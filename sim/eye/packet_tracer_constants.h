@@ -98,3 +98,15 @@ unsigned MissesEyeRegion(const packet_internal::PacketConstants& k, const float*
 void FaceRadiance(const packet_internal::PacketConstants& k, const float* fraction,
                   const float* span, float* radiance);
 }  // namespace purkinje::sim::packet_avx2
+
+namespace purkinje::sim::packet_avx512 {
+constexpr int kLanes = 16;
+/// True when this build has the AVX-512 kernels and the CPU runs them (F and DQ).
+bool Available();
+void Trace(const packet_internal::PacketConstants& k, const float* dx, const float* dy,
+           float* radiance, uint8_t* material);
+unsigned MissesEyeRegion(const packet_internal::PacketConstants& k, const float* dx,
+                         const float* dy);
+void FaceRadiance(const packet_internal::PacketConstants& k, const float* fraction,
+                  const float* span, float* radiance);
+}  // namespace purkinje::sim::packet_avx512

@@ -1,7 +1,7 @@
 // The packet tracer's lane kernels (packet_tracer.h), written once for any SIMD width and
-// included by packet_tracer.cc (4 SSE lanes) and packet_tracer_avx2.cc (8 AVX2 lanes). Before
-// including, define PURKINJE_PACKET_NS (the namespace), PURKINJE_PACKET_LANES and
-// PURKINJE_PACKET_AVX2 (0 or 1). Every operation is element-wise IEEE single precision (no
+// included by packet_tracer.cc (4 SSE lanes), packet_tracer_avx2.cc (8 AVX2 lanes) and
+// packet_tracer_avx512.cc (16 AVX-512 lanes). Before including, define PURKINJE_PACKET_NS (the
+// namespace), PURKINJE_PACKET_LANES, PURKINJE_PACKET_AVX2 and PURKINJE_PACKET_AVX512 (0 or 1). Every operation is element-wise IEEE single precision (no
 // fused multiply-add, no approximate reciprocals, no libm), so every width gives the same bits.
 // (No include guard: included once per width.)
 
@@ -25,7 +25,12 @@ inline vf Splat(float x) {
   return v;
 }
 inline bool Any(vi m) {
-#if PURKINJE_PACKET_AVX2
+#if PURKINJE_PACKET_AVX512
+  static_assert(L == 16);
+  __m512i x;
+  std::memcpy(&x, &m, sizeof x);
+  return _mm512_test_epi32_mask(x, x) != 0;
+#elif PURKINJE_PACKET_AVX2
   static_assert(L == 8);
   __m256 x;
   std::memcpy(&x, &m, sizeof x);
@@ -53,7 +58,23 @@ inline vi FloorInt(vf x) {
 template <typename V, typename T>
 inline void Gather2(const T* base, vi idx, V* first, V* second) {
   static_assert(sizeof(T) == 4 && sizeof(V) == sizeof(vf));
-#if PURKINJE_PACKET_AVX2
+#if PURKINJE_PACKET_AVX512
+  static_assert(L == 16);
+  __m512i i;
+  std::memcpy(&i, &idx, sizeof i);
+  // Pairs of lanes 0-7 and 8-15 (a0 b0 a1 b1 ...), then the even and the odd floats of both.
+  const __m512 p0 =
+      _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_castsi512_si256(i), base, 4));
+  const __m512 p1 =
+      _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_extracti64x4_epi64(i, 1), base, 4));
+  const __m512i even =
+      _mm512_set_epi32(30, 28, 26, 24, 22, 20, 18, 16, 14, 12, 10, 8, 6, 4, 2, 0);
+  const __m512i odd = _mm512_set_epi32(31, 29, 27, 25, 23, 21, 19, 17, 15, 13, 11, 9, 7, 5, 3, 1);
+  const __m512 a = _mm512_permutex2var_ps(p0, even, p1);
+  const __m512 c = _mm512_permutex2var_ps(p0, odd, p1);
+  std::memcpy(first, &a, sizeof a);
+  std::memcpy(second, &c, sizeof c);
+#elif PURKINJE_PACKET_AVX2
   __m256i i;
   std::memcpy(&i, &idx, sizeof i);
   const long long* b = reinterpret_cast<const long long*>(base);  // scale 4: idx counts values
@@ -85,7 +106,15 @@ inline vf Abs(vf a) { return a < 0 ? -a : a; }
 inline vf Clamp01(vf x) { return Min(Max(x, Splat(0)), Splat(1)); }
 
 inline vf Sqrt(vf a) {
-#if PURKINJE_PACKET_AVX2
+#if PURKINJE_PACKET_AVX512
+  static_assert(L == 16);
+  __m512 x;
+  std::memcpy(&x, &a, sizeof x);
+  x = _mm512_sqrt_ps(x);
+  vf r;
+  std::memcpy(&r, &x, sizeof r);
+  return r;
+#elif PURKINJE_PACKET_AVX2
   static_assert(L % 8 == 0);
   vf r;
   for (int i = 0; i < L; i += 8) {
