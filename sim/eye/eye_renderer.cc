@@ -21,6 +21,8 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
   const CameraIntrinsics& cam = rig.camera;
   if (options.samples_per_pixel < 1)
     throw std::invalid_argument("RenderOptions.samples_per_pixel must be >= 1");
+  if (options.max_simd_lanes != 4 && options.max_simd_lanes != 8 && options.max_simd_lanes != 16)
+    throw std::invalid_argument("RenderOptions.max_simd_lanes must be 4, 8 or 16");
   const auto table = GetRayTable(cam);  // validates the image size and focal lengths
   const EyeScene scene = PrepareEyeScene(rig, anatomy, side, state, options);
   const int W = cam.width_px, H = cam.height_px;
@@ -35,10 +37,12 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
   // per pixel. (Relative error of the interpolated lighting: below 1e-3 on the fixtures.)
   constexpr int kStep = 8;
   const int gw = (W + kStep - 1) / kStep + 1, gh = (H + kStep - 1) / kStep + 1;
-  thread_local std::vector<FaceSample> grid;
-  grid.assign(static_cast<size_t>(gw) * gh, FaceSample{});
-  thread_local std::vector<uint8_t> grid_done;
-  grid_done.assign(static_cast<size_t>(gw) * gh, 0);
+  thread_local std::vector<FaceSample> grid_storage;
+  grid_storage.assign(static_cast<size_t>(gw) * gh, FaceSample{});
+  thread_local std::vector<uint8_t> grid_done_storage;
+  grid_done_storage.assign(static_cast<size_t>(gw) * gh, 0);
+  FaceSample* const grid = grid_storage.data();
+  uint8_t* const grid_done = grid_done_storage.data();
   auto node = [&](int gi, int gj) -> const FaceSample& {
     const size_t k = static_cast<size_t>(gj) * gw + gi;
     if (!grid_done[k]) {
@@ -54,7 +58,12 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
   // Camera rays go through the single-precision packet tracer where it covers the scene (no
   // spectacle lens), else through TraceRay one at a time.
   std::optional<PacketTracer> packets;
-  if (PacketTracer::Supports(scene)) packets.emplace(scene);
+  if (PacketTracer::Supports(scene)) {
+    using Simd = PacketTracer::Simd;
+    packets.emplace(scene, options.max_simd_lanes >= 16  ? Simd::kAvx512
+                           : options.max_simd_lanes >= 8 ? Simd::kAvx2
+                                                         : Simd::kSse);
+  }
   constexpr int kLanes = PacketTracer::kLanes;
 
   // Pass 1: one ray through each pixel centre.
@@ -66,14 +75,19 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     // Fractions along a whole cell (u1 - u0 = kStep); the last cell of a row may be shorter.
     float cell_frac[kStep];
     for (int l = 0; l < kStep; ++l) cell_frac[l] = static_cast<float>(l) / kStep;
-    thread_local std::vector<int> pending;
-    thread_local std::vector<float> pending_x, pending_y, pending_rad;
-    thread_local std::vector<uint8_t> pending_mat;
-    pending.resize(W);
-    pending_x.resize(W);
-    pending_y.resize(W);
-    pending_rad.resize(W);
-    pending_mat.resize(W);
+    // Per-row scratch (thread_local storage reused across frames, used through plain pointers
+    // so that the loops do not look up the thread's storage at each access).
+    thread_local std::vector<int> pending_storage;
+    thread_local std::vector<float> pending_xyr;
+    thread_local std::vector<uint8_t> pending_mat_storage;
+    pending_storage.resize(W);
+    pending_xyr.resize(3 * static_cast<size_t>(W));
+    pending_mat_storage.resize(W);
+    int* const pending = pending_storage.data();
+    float* const pending_x = pending_xyr.data();
+    float* const pending_y = pending_x + W;
+    float* const pending_rad = pending_y + W;
+    uint8_t* const pending_mat = pending_mat_storage.data();
     for (int v = 0; v < H; ++v) {
       float* row = out.irradiance.ptr<float>(v);
       uint8_t* mrow = &material[static_cast<size_t>(v) * W];
@@ -139,8 +153,7 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
         pending_x[i] = row_x[pending[i]];
         pending_y[i] = row_y[pending[i]];
       }
-      packets->TraceMany(pending_x.data(), pending_y.data(), n_pending, pending_rad.data(),
-                         pending_mat.data());
+      packets->TraceMany(pending_x, pending_y, n_pending, pending_rad, pending_mat);
       for (int i = 0; i < n_pending; ++i) {
         row[pending[i]] = pending_rad[i];
         mrow[pending[i]] = pending_mat[i];

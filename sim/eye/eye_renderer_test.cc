@@ -306,6 +306,30 @@ TEST(EyeRenderer, RejectsUnusableInput) {
   st.blink = 1.5;
   EXPECT_THROW(RenderEye(V3Rig(), TypicalAnatomy(), EyeSide::kLeft, st, RenderOptions{}, 1),
                std::invalid_argument);
+  RenderOptions lanes;
+  lanes.max_simd_lanes = 5;
+  EXPECT_THROW(RenderEye(V3Rig(), TypicalAnatomy(), EyeSide::kLeft, EyeState{}, lanes, 1),
+               std::invalid_argument);
+}
+
+// The packet tracer's SSE, AVX2 and AVX-512 kernels give the same image bytes (whichever of them
+// this CPU has), so a render does not depend on the machine it ran on.
+TEST(EyeRenderer, SameBytesWithEverySimdWidth) {
+  EyeState st;
+  st.gaze_yaw_deg = -9;
+  st.gaze_pitch_deg = 4;
+  RenderOptions opt;
+  opt.max_simd_lanes = 16;
+  const EyeRender wide = RenderEye(V3Rig(), TypicalAnatomy(), EyeSide::kLeft, st, opt, 3);
+  for (int lanes : {4, 8}) {
+    opt.max_simd_lanes = lanes;
+    const EyeRender r = RenderEye(V3Rig(), TypicalAnatomy(), EyeSide::kLeft, st, opt, 3);
+    ASSERT_EQ(r.irradiance.total(), wide.irradiance.total());
+    EXPECT_EQ(std::memcmp(r.irradiance.data, wide.irradiance.data,
+                          wide.irradiance.total() * wide.irradiance.elemSize()),
+              0)
+        << lanes << " lanes";
+  }
 }
 
 TEST(EyeTruthJson, HasEveryDocumentedKey) {

@@ -152,6 +152,10 @@ struct RenderOptions {
   // (sim/camera/sensor_model.h); the ray tracer renders the instantaneous, in-focus image.
   bool glints = true;          // render corneal and spectacle glints (off: for truth tests)
   bool pupil_as_iris = false;  // give the pupil the iris albedo (for coverage tests)
+  // Widest SIMD kernels of the packet tracer (packet_tracer.h) to use: 4 (SSE), 8 (AVX2) or 16
+  // (AVX-512); the CPU may allow fewer. Every width gives the same bytes: this only sets the
+  // speed (for benchmarks and for comparing machines).
+  int max_simd_lanes = 16;
 };
 
 }  // namespace purkinje::sim

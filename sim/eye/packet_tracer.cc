@@ -58,8 +58,8 @@ PacketTracer::PacketTracer(const EyeScene& s, Simd widest) : scene_(s) {
     };
     const double v1x = l.x1 - l.x0, v1y = l.y1 - l.y0, v2x = l.x2 - l.x1, v2y = l.y2 - l.y1;
     k->lash_storage.push_back({f(l.x0), f(l.y0), f(v1x), f(v1y), inv_len2(v1x, v1y), f(l.x1),
-                               f(l.y1), f(v2x), f(v2y), inv_len2(v2x, v2y), f(l.width),
-                               f(l.min_x), f(l.max_x), f(l.min_y), f(l.max_y)});
+                               f(l.y1), f(v2x), f(v2y), inv_len2(v2x, v2y), f(l.width), f(l.min_x),
+                               f(l.max_x), f(l.min_y), f(l.max_y)});
   }
   k->lash = k->lash_storage.data();
   k->lash_footprint = static_cast<float>(s.lash_footprint);

@@ -47,8 +47,7 @@ class PacketTracer {
   /// (as TraceRay(...).radiance) and its Material as uint8_t.
   void Trace(const float* dx, const float* dy, float* radiance, uint8_t* material) const;
   /// The same for n >= 0 rays, in packets of the kernels' width (16 with AVX-512).
-  void TraceMany(const float* dx, const float* dy, int n, float* radiance,
-                 uint8_t* material) const;
+  void TraceMany(const float* dx, const float* dy, int n, float* radiance, uint8_t* material) const;
 
   /// Bit i set where camera ray (dx[i], dy[i], 1) can see only the face skin, i.e. where Trace
   /// would shade it as bare face: rays that cannot reach the lash shell (RayMissesEyeRegion in

@@ -22,9 +22,7 @@
 #pragma GCC pop_options
 
 namespace purkinje::sim::packet_avx512 {
-bool Available() {
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
-}
+bool Available() { return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"); }
 }  // namespace purkinje::sim::packet_avx512
 
 #else

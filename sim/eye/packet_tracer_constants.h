@@ -46,7 +46,7 @@ struct PacketConstants {
   const int* lash_cell_items = nullptr;  // EyeScene::lash_cell_items
   const PacketLash* lash = nullptr;      // EyeScene::lashes in float
   float lash_footprint = 0, inv_lash_footprint = 0;
-  float diffuse_scale = 0;               // light_scale / pi
+  float diffuse_scale = 0;  // light_scale / pi
   float ambient = 0;
   C3 c;  // rotation centre
   float c2 = 0;

@@ -1,9 +1,10 @@
 // The packet tracer's lane kernels (packet_tracer.h), written once for any SIMD width and
 // included by packet_tracer.cc (4 SSE lanes), packet_tracer_avx2.cc (8 AVX2 lanes) and
 // packet_tracer_avx512.cc (16 AVX-512 lanes). Before including, define PURKINJE_PACKET_NS (the
-// namespace), PURKINJE_PACKET_LANES, PURKINJE_PACKET_AVX2 and PURKINJE_PACKET_AVX512 (0 or 1). Every operation is element-wise IEEE single precision (no
-// fused multiply-add, no approximate reciprocals, no libm), so every width gives the same bits.
-// (No include guard: included once per width.)
+// namespace), PURKINJE_PACKET_LANES, PURKINJE_PACKET_AVX2 and PURKINJE_PACKET_AVX512 (0 or 1).
+// Every operation is element-wise IEEE single precision (no fused multiply-add, no approximate
+// reciprocals, no libm), so every width gives the same bits. (No include guard: included once per
+// width.)
 
 namespace purkinje::sim::PURKINJE_PACKET_NS {
 namespace {
@@ -53,36 +54,45 @@ inline vi FloorInt(vf x) {
   return i + (x < ToFloat(i));  // a true comparison is -1
 }
 // (base[idx[i]], base[idx[i] + 1]) in every lane, for float or int32 tables: the two adjacent
-// values as one 64-bit element (AVX2: two 4-element gathers and a de-interleave, which moves
-// bits and converts nothing), half the elements of two single gathers.
+// values as one 64-bit load per lane, assembled into vectors and de-interleaved (moves bits,
+// converts nothing). Plain loads rather than the gather instructions: on the AMD cores this was
+// measured on, vpgatherdq was the slower of the two (BM_RenderEyeSimdLanes/8, about 4 %).
 template <typename V, typename T>
 inline void Gather2(const T* base, vi idx, V* first, V* second) {
   static_assert(sizeof(T) == 4 && sizeof(V) == sizeof(vf));
 #if PURKINJE_PACKET_AVX512
   static_assert(L == 16);
-  __m512i i;
-  std::memcpy(&i, &idx, sizeof i);
   // Pairs of lanes 0-7 and 8-15 (a0 b0 a1 b1 ...), then the even and the odd floats of both.
+  alignas(64) int32_t ia[16];
+  std::memcpy(ia, &idx, sizeof ia);
+  auto ld = [&](int k) {
+    long long v;
+    std::memcpy(&v, base + ia[k], sizeof v);
+    return v;
+  };
   const __m512 p0 =
-      _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_castsi512_si256(i), base, 4));
-  const __m512 p1 =
-      _mm512_castsi512_ps(_mm512_i32gather_epi64(_mm512_extracti64x4_epi64(i, 1), base, 4));
-  const __m512i even =
-      _mm512_set_epi32(30, 28, 26, 24, 22, 20, 18, 16, 14, 12, 10, 8, 6, 4, 2, 0);
+      _mm512_castsi512_ps(_mm512_set_epi64(ld(7), ld(6), ld(5), ld(4), ld(3), ld(2), ld(1), ld(0)));
+  const __m512 p1 = _mm512_castsi512_ps(
+      _mm512_set_epi64(ld(15), ld(14), ld(13), ld(12), ld(11), ld(10), ld(9), ld(8)));
+  const __m512i even = _mm512_set_epi32(30, 28, 26, 24, 22, 20, 18, 16, 14, 12, 10, 8, 6, 4, 2, 0);
   const __m512i odd = _mm512_set_epi32(31, 29, 27, 25, 23, 21, 19, 17, 15, 13, 11, 9, 7, 5, 3, 1);
   const __m512 a = _mm512_permutex2var_ps(p0, even, p1);
   const __m512 c = _mm512_permutex2var_ps(p0, odd, p1);
   std::memcpy(first, &a, sizeof a);
   std::memcpy(second, &c, sizeof c);
 #elif PURKINJE_PACKET_AVX2
-  __m256i i;
-  std::memcpy(&i, &idx, sizeof i);
-  const long long* b = reinterpret_cast<const long long*>(base);  // scale 4: idx counts values
-  const __m256 p0 = _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_castsi256_si128(i), 4));
-  const __m256 p1 =
-      _mm256_castsi256_ps(_mm256_i32gather_epi64(b, _mm256_extracti128_si256(i, 1), 4));
+  alignas(32) int32_t ia[8];
+  std::memcpy(ia, &idx, sizeof ia);
+  auto ld = [&](int k) {
+    long long v;
+    std::memcpy(&v, base + ia[k], sizeof v);
+    return v;
+  };
+  const __m256 p0 = _mm256_castsi256_ps(_mm256_set_epi64x(ld(3), ld(2), ld(1), ld(0)));
+  const __m256 p1 = _mm256_castsi256_ps(_mm256_set_epi64x(ld(7), ld(6), ld(5), ld(4)));
   // p0 = a0 b0 a1 b1 | a2 b2 a3 b3, p1 = a4 b4 a5 b5 | a6 b6 a7 b7.
-  const __m256 ev = _mm256_shuffle_ps(p0, p1, _MM_SHUFFLE(2, 0, 2, 0));  // a0 a1 a4 a5 | a2 a3 a6 a7
+  const __m256 ev =
+      _mm256_shuffle_ps(p0, p1, _MM_SHUFFLE(2, 0, 2, 0));  // a0 a1 a4 a5 | a2 a3 a6 a7
   const __m256 od = _mm256_shuffle_ps(p0, p1, _MM_SHUFFLE(3, 1, 3, 1));
   const __m256 a = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(ev), 0xD8));
   const __m256 c = _mm256_castpd_ps(_mm256_permute4x64_pd(_mm256_castps_pd(od), 0xD8));
@@ -359,8 +369,8 @@ inline LashCells FindLashCells(const K& k, const V3& p_shell, vi active) {
       EyeScene::kLashCellsX / (EyeScene::kLashGridMax - EyeScene::kLashGridMin);
   constexpr float scale_y =
       EyeScene::kLashCellsY / (EyeScene::kLashGridMax - EyeScene::kLashGridMin);
-  const vi in_grid = active & (out.X >= float(EyeScene::kLashGridMin)) &
-                     (out.X <= float(EyeScene::kLashGridMax));
+  const vi in_grid =
+      active & (out.X >= float(EyeScene::kLashGridMin)) & (out.X <= float(EyeScene::kLashGridMax));
   out.listed = in_grid;
   if (!Any(in_grid)) return out;
   // (Max before the conversion also maps NaN to cell 0.)

@@ -24,7 +24,7 @@ struct Agreement {
   double max_radiance_error = 0;           // absolute, over rays whose materials agree
   double sum_radiance_error = 0;
   int lanes_per_material[8] = {};
-  int face_flagged = 0;    // rays MissesEyeRegion sends to the face-skin pass
+  int face_flagged = 0;     // rays MissesEyeRegion sends to the face-skin pass
   int face_violations = 0;  // ... where TraceRay sees anything but bare face skin
 };
 
@@ -69,8 +69,9 @@ Agreement Compare(const EyeAnatomy& anatomy, const EyeState& state) {
         const double h = 0.01 / rig.camera.fx_px;
         bool boundary = false;
         for (const auto& [ex, ey] : {std::pair{h, 0.0}, {-h, 0.0}, {0.0, h}, {0.0, -h}})
-          boundary |= TraceRay(scene, Eigen::Vector3d(dx[u] + ex, dy[u] + ey, 1.0), opt, false)
-                          .material != ref.material;
+          boundary |=
+              TraceRay(scene, Eigen::Vector3d(dx[u] + ex, dy[u] + ey, 1.0), opt, false).material !=
+              ref.material;
         if (!boundary) ++a.material_mismatch_off_boundary;
         continue;
       }
@@ -188,8 +189,8 @@ TEST(PacketTracer, SseAvx2AndAvx512KernelsGiveIdenticalBits) {
       float f[kL], f1[kL], f2[kL];
       for (int l = 0; l < kL; ++l) f[l] = l / (kL - 1.0f);
       EXPECT_EQ(sse.MissesEyeRegion(&dx[u0], &dy[u0]), avx2.MissesEyeRegion(&dx[u0], &dy[u0]));
-      const PacketTracer::FaceSpan span{0.2f,           0.3f,           dx[u0] * 40,
-                                        dx[u0 + kL - 1] * 40, dy[u0] * 40, dy[u0 + kL - 1] * 40};
+      const PacketTracer::FaceSpan span{
+          0.2f, 0.3f, dx[u0] * 40, dx[u0 + kL - 1] * 40, dy[u0] * 40, dy[u0 + kL - 1] * 40};
       sse.FaceRadiance(f, span, f1);
       avx2.FaceRadiance(f, span, f2);
       for (int l = 0; l < kL; ++l) differing += std::memcmp(&f1[l], &f2[l], sizeof(float)) != 0;

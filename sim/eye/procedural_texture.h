@@ -102,8 +102,8 @@ struct EyeTextures {
   IrisTexture iris;
   // The packet tracer's copies: padded, and for the skin with the shading weights folded in
   // (CombineTiles, sampled at kDetailTexelsPerMm).
-  PaddedTile face_skin;   // kFaceSkinWeight skin + kSkinDetailWeight detail
-  PaddedTile lid_skin;    // kLidSkinWeight skin + kSkinDetailWeight detail
+  PaddedTile face_skin;  // kFaceSkinWeight skin + kSkinDetailWeight detail
+  PaddedTile lid_skin;   // kLidSkinWeight skin + kSkinDetailWeight detail
   PaddedTile detail_padded;
   std::vector<float> iris_padded;  // n_rho x (n_theta + 1), column 0 repeated at the end
 };

@@ -65,7 +65,8 @@ TEST(ProceduralTexture, CombinedSkinTexturesEqualTheWeightedSumOfBoth) {
     const PaddedTile* combined;
     double w_skin;
   };
-  for (const Case& c : {Case{&tex->face_skin, kFaceSkinWeight}, Case{&tex->lid_skin, kLidSkinWeight}}) {
+  for (const Case& c :
+       {Case{&tex->face_skin, kFaceSkinWeight}, Case{&tex->lid_skin, kLidSkinWeight}}) {
     uint64_t h = 5;
     double max_err = 0;
     for (int i = 0; i < 20000; ++i) {
@@ -73,8 +74,8 @@ TEST(ProceduralTexture, CombinedSkinTexturesEqualTheWeightedSumOfBoth) {
       const double x = -700 + 1400 * HashToUnit(h);
       h = SplitMix64(h);
       const double y = -700 + 1400 * HashToUnit(h);
-      const double sum = c.w_skin * tex->skin.Sample(x / 2, y / 2) +
-                         kSkinDetailWeight * tex->detail.Sample(x, y);
+      const double sum =
+          c.w_skin * tex->skin.Sample(x / 2, y / 2) + kSkinDetailWeight * tex->detail.Sample(x, y);
       max_err = std::max(max_err, std::abs(c.combined->Sample(x, y) - sum));
     }
     // Texel values are O(1) and the weights 0.04-0.15: float rounding is ~1e-8.
