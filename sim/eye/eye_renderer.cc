@@ -21,6 +21,8 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
   const CameraIntrinsics& cam = rig.camera;
   if (options.samples_per_pixel < 1)
     throw std::invalid_argument("RenderOptions.samples_per_pixel must be >= 1");
+  if (options.max_simd_lanes != 4 && options.max_simd_lanes != 8 && options.max_simd_lanes != 16)
+    throw std::invalid_argument("RenderOptions.max_simd_lanes must be 4, 8 or 16");
   const auto table = GetRayTable(cam);  // validates the image size and focal lengths
   const EyeScene scene = PrepareEyeScene(rig, anatomy, side, state, options);
   const int W = cam.width_px, H = cam.height_px;
@@ -35,10 +37,12 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
   // per pixel. (Relative error of the interpolated lighting: below 1e-3 on the fixtures.)
   constexpr int kStep = 8;
   const int gw = (W + kStep - 1) / kStep + 1, gh = (H + kStep - 1) / kStep + 1;
-  thread_local std::vector<FaceSample> grid;
-  grid.assign(static_cast<size_t>(gw) * gh, FaceSample{});
-  thread_local std::vector<uint8_t> grid_done;
-  grid_done.assign(static_cast<size_t>(gw) * gh, 0);
+  thread_local std::vector<FaceSample> grid_storage;
+  grid_storage.assign(static_cast<size_t>(gw) * gh, FaceSample{});
+  thread_local std::vector<uint8_t> grid_done_storage;
+  grid_done_storage.assign(static_cast<size_t>(gw) * gh, 0);
+  FaceSample* const grid = grid_storage.data();
+  uint8_t* const grid_done = grid_done_storage.data();
   auto node = [&](int gi, int gj) -> const FaceSample& {
     const size_t k = static_cast<size_t>(gj) * gw + gi;
     if (!grid_done[k]) {
@@ -54,7 +58,12 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
   // Camera rays go through the single-precision packet tracer where it covers the scene (no
   // spectacle lens), else through TraceRay one at a time.
   std::optional<PacketTracer> packets;
-  if (PacketTracer::Supports(scene)) packets.emplace(scene);
+  if (PacketTracer::Supports(scene)) {
+    using Simd = PacketTracer::Simd;
+    packets.emplace(scene, options.max_simd_lanes >= 16  ? Simd::kAvx512
+                           : options.max_simd_lanes >= 8 ? Simd::kAvx2
+                                                         : Simd::kSse);
+  }
   constexpr int kLanes = PacketTracer::kLanes;
 
   // Pass 1: one ray through each pixel centre.
@@ -66,8 +75,19 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     // Fractions along a whole cell (u1 - u0 = kStep); the last cell of a row may be shorter.
     float cell_frac[kStep];
     for (int l = 0; l < kStep; ++l) cell_frac[l] = static_cast<float>(l) / kStep;
-    thread_local std::vector<int> pending;
-    pending.resize(W);
+    // Per-row scratch (thread_local storage reused across frames, used through plain pointers
+    // so that the loops do not look up the thread's storage at each access).
+    thread_local std::vector<int> pending_storage;
+    thread_local std::vector<float> pending_xyr;
+    thread_local std::vector<uint8_t> pending_mat_storage;
+    pending_storage.resize(W);
+    pending_xyr.resize(3 * static_cast<size_t>(W));
+    pending_mat_storage.resize(W);
+    int* const pending = pending_storage.data();
+    float* const pending_x = pending_xyr.data();
+    float* const pending_y = pending_x + W;
+    float* const pending_rad = pending_y + W;
+    uint8_t* const pending_mat = pending_mat_storage.data();
     for (int v = 0; v < H; ++v) {
       float* row = out.irradiance.ptr<float>(v);
       uint8_t* mrow = &material[static_cast<size_t>(v) * W];
@@ -114,6 +134,11 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
           }
           if (!nodes_hit) face = 0;
           if (face) packets->FaceRadiance(frac, span, rad);
+          if (face == (1u << kLanes) - 1 && n_lanes == kLanes) {  // the common case
+            std::memcpy(row + c0, rad, sizeof rad);
+            std::memset(mrow + c0, static_cast<int>(Material::kFace), kLanes);
+            continue;
+          }
           for (int l = 0; l < n_lanes; ++l) {
             if (face >> l & 1) {
               row[c0 + l] = rad[l];
@@ -124,19 +149,14 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
           }
         }
       }
-      for (int i0 = 0; i0 < n_pending; i0 += kLanes) {
-        float px[kLanes], py[kLanes], rad[kLanes];
-        uint8_t mat[kLanes];
-        for (int l = 0; l < kLanes; ++l) {
-          const int u = pending[std::min(i0 + l, n_pending - 1)];
-          px[l] = row_x[u];
-          py[l] = row_y[u];
-        }
-        packets->Trace(px, py, rad, mat);
-        for (int l = 0; l < kLanes && i0 + l < n_pending; ++l) {
-          row[pending[i0 + l]] = rad[l];
-          mrow[pending[i0 + l]] = mat[l];
-        }
+      for (int i = 0; i < n_pending; ++i) {
+        pending_x[i] = row_x[pending[i]];
+        pending_y[i] = row_y[pending[i]];
+      }
+      packets->TraceMany(pending_x, pending_y, n_pending, pending_rad, pending_mat);
+      for (int i = 0; i < n_pending; ++i) {
+        row[pending[i]] = pending_rad[i];
+        mrow[pending[i]] = pending_mat[i];
       }
     }
   } else {
@@ -207,11 +227,13 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     thread_local std::vector<uint8_t> edge_row;
     edge_row.assign(W + 8, 0);
     for (int v = 0; v < H; ++v) {
-      const uint8_t* m = &material[static_cast<size_t>(v) * W];
-      const uint8_t* up = v > 0 ? m - W : m;
-      const uint8_t* down = v + 1 < H ? m + W : m;
-      uint8_t* e = edge_row.data();
-      for (int u = 1; u + 1 < W; ++u)
+      // (__restrict: the rows do not overlap the flags, so the loop vectorises.)
+      const uint8_t* __restrict m = &material[static_cast<size_t>(v) * W];
+      const uint8_t* __restrict up = v > 0 ? m - W : m;
+      const uint8_t* __restrict down = v + 1 < H ? m + W : m;
+      uint8_t* __restrict e = edge_row.data();
+      const int last = W - 1;
+      for (int u = 1; u < last; ++u)
         e[u] = (m[u] ^ up[u]) | (m[u] ^ down[u]) | (m[u] ^ m[u - 1]) | (m[u] ^ m[u + 1]);
       e[0] = (m[0] ^ up[0]) | (m[0] ^ down[0]) | (W > 1 ? m[0] ^ m[1] : 0);
       if (W > 1)
@@ -227,17 +249,18 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
         }
         if (!e[u]) continue;
         edge_pixels.push_back(v * W + u);
+        const RayTable::PixelCorners corners = table->Corners(u, v);
         uint64_t h = SplitMix64(seed ^ (static_cast<uint64_t>(v) * W + u) * 0x9E3779B97F4A7C15ull);
-        for (int j = 0; j < n; ++j) {
-          for (int i = 0; i < n; ++i) {
+        const size_t first = sx.size();
+        sx.resize(first + n * n);
+        sy.resize(first + n * n);
+        for (int j = 0, k = 0; j < n; ++j) {
+          for (int i = 0; i < n; ++i, ++k) {
             h = SplitMix64(h);
             const double ju = HashToUnit(h);
             h = SplitMix64(h);
             const double jv = HashToUnit(h);
-            double dx, dy;
-            table->Direction(u, v, (i + ju) / n, (j + jv) / n, &dx, &dy);
-            sx.push_back(dx);
-            sy.push_back(dy);
+            corners.Direction((i + ju) / n, (j + jv) / n, &sx[first + k], &sy[first + k]);
           }
         }
       }
@@ -245,17 +268,19 @@ EyeRender RenderEye(const EyeRig& rig, const EyeAnatomy& anatomy, EyeSide side,
     const size_t n_samples = sx.size();
     srad.resize(n_samples);
     if (packets) {
-      for (size_t i0 = 0; i0 < n_samples; i0 += kLanes) {
-        float px[kLanes], py[kLanes], rad[kLanes];
-        uint8_t mat[kLanes];
-        for (int l = 0; l < kLanes; ++l) {
-          const size_t i = std::min(i0 + l, n_samples - 1);
-          px[l] = static_cast<float>(sx[i]);
-          py[l] = static_cast<float>(sy[i]);
-        }
-        packets->Trace(px, py, rad, mat);
-        for (int l = 0; l < kLanes && i0 + l < n_samples; ++l) srad[i0 + l] = rad[l];
+      thread_local std::vector<float> fx, fy, frad;
+      thread_local std::vector<uint8_t> fmat;
+      fx.resize(n_samples);
+      fy.resize(n_samples);
+      frad.resize(n_samples);
+      fmat.resize(n_samples);
+      for (size_t i = 0; i < n_samples; ++i) {
+        fx[i] = static_cast<float>(sx[i]);
+        fy[i] = static_cast<float>(sy[i]);
       }
+      packets->TraceMany(fx.data(), fy.data(), static_cast<int>(n_samples), frad.data(),
+                         fmat.data());
+      for (size_t i = 0; i < n_samples; ++i) srad[i] = frad[i];
     } else {
       for (size_t i = 0; i < n_samples; ++i)
         srad[i] = TraceRay(scene, Eigen::Vector3d(sx[i], sy[i], 1.0), options).radiance;

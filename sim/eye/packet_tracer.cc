@@ -1,8 +1,10 @@
 #include "sim/eye/packet_tracer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include "sim/eye/packet_tracer_constants.h"
 
@@ -13,6 +15,7 @@
 #define PURKINJE_PACKET_NS packet_sse
 #define PURKINJE_PACKET_LANES 4
 #define PURKINJE_PACKET_AVX2 0
+#define PURKINJE_PACKET_AVX512 0
 #include "sim/eye/packet_tracer_lanes.inc"
 
 namespace purkinje::sim {
@@ -23,22 +26,45 @@ packet_internal::C3 ToC3(const Eigen::Vector3d& v) {
 }
 }  // namespace
 
-struct PacketTracer::Constants : packet_internal::PacketConstants {};
+struct PacketTracer::Constants : packet_internal::PacketConstants {
+  std::vector<packet_internal::PacketLash> lash_storage;
+};
 
-PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
-    : scene_(s), avx2_(allow_avx2 && packet_avx2::Available()) {
+PacketTracer::PacketTracer(const EyeScene& s, Simd widest) : scene_(s) {
+  if (widest >= Simd::kAvx512 && packet_avx512::Available())
+    simd_ = Simd::kAvx512;
+  else if (widest >= Simd::kAvx2 && packet_avx2::Available())
+    simd_ = Simd::kAvx2;
   if (!Supports(s))
     throw std::invalid_argument("PacketTracer: scenes with a spectacle lens are not covered");
   auto k = std::make_unique<Constants>();
   if (s.leds.size() > static_cast<size_t>(Constants::kMaxLeds))
     throw std::invalid_argument("PacketTracer: more than 16 LEDs");
-  k->scene = &s;
-  k->skin = s.tex->skin.v.data();
-  k->skin_size = s.tex->skin.size;
-  k->detail = s.tex->detail.v.data();
-  k->detail_size = s.tex->detail.size;
+  k->face_skin = s.tex->face_skin.v.data();
+  k->lid_skin = s.tex->lid_skin.v.data();
+  k->skin_size = s.tex->face_skin.size;
+  if (s.tex->lid_skin.size != k->skin_size)
+    throw std::invalid_argument("PacketTracer: face and lid skin textures differ in size");
+  k->detail = s.tex->detail_padded.v.data();
+  k->detail_size = s.tex->detail_padded.size;
   k->lash_cell_start = s.lash_cell_start.data();
-  k->iris = s.tex->iris.v.data();
+  k->lash_cell_items = s.lash_cell_items.data();
+  k->lash_storage.reserve(s.lashes.size());
+  for (const Lash& l : s.lashes) {
+    auto f = [](double x) { return static_cast<float>(x); };
+    auto inv_len2 = [](double vx, double vy) {
+      const double l2 = vx * vx + vy * vy;
+      return static_cast<float>(l2 > 0 ? 1 / l2 : 0);
+    };
+    const double v1x = l.x1 - l.x0, v1y = l.y1 - l.y0, v2x = l.x2 - l.x1, v2y = l.y2 - l.y1;
+    k->lash_storage.push_back({f(l.x0), f(l.y0), f(v1x), f(v1y), inv_len2(v1x, v1y), f(l.x1),
+                               f(l.y1), f(v2x), f(v2y), inv_len2(v2x, v2y), f(l.width), f(l.min_x),
+                               f(l.max_x), f(l.min_y), f(l.max_y)});
+  }
+  k->lash = k->lash_storage.data();
+  k->lash_footprint = static_cast<float>(s.lash_footprint);
+  k->inv_lash_footprint = static_cast<float>(1 / s.lash_footprint);
+  k->iris = s.tex->iris_padded.data();
   k->iris_n_rho = s.tex->iris.n_rho;
   k->iris_n_theta = s.tex->iris.n_theta;
   for (const SceneLight& l : s.leds) {
@@ -58,6 +84,10 @@ PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
   k->hy = ToC3(s.hy);
   k->hz = ToC3(s.hz);
   k->shell_cos2 = static_cast<float>(s.shell_cos2);
+  {
+    const double dist = e.rotation_center_mm.norm(), r = s.lid_radius_mm;
+    k->lid_cos2 = dist > r ? static_cast<float>(1 - (r / dist) * (r / dist)) : -1.f;
+  }
   k->face_k = static_cast<float>(s.face_curvature);
   k->face_ox = static_cast<float>(s.face_cam_x);
   k->face_oy = static_cast<float>(s.face_cam_y);
@@ -115,17 +145,43 @@ PacketTracer::PacketTracer(const EyeScene& s, bool allow_avx2)
 
 PacketTracer::~PacketTracer() = default;
 
-// kLanes rays: one AVX2 kernel call or two SSE ones (identical bits either way).
+// kLanes rays: one AVX2 kernel call or two SSE ones (identical bits either way; the AVX-512
+// kernel is only used for TraceMany's full packets of 16).
 void PacketTracer::Trace(const float* dx, const float* dy, float* radiance,
                          uint8_t* material) const {
   static_assert(kLanes == packet_avx2::kLanes && kLanes == 2 * packet_sse::kLanes);
-  if (avx2_) return packet_avx2::Trace(*k_, dx, dy, radiance, material);
+  if (simd_ != Simd::kSse) return packet_avx2::Trace(*k_, dx, dy, radiance, material);
   packet_sse::Trace(*k_, dx, dy, radiance, material);
   packet_sse::Trace(*k_, dx + 4, dy + 4, radiance + 4, material + 4);
 }
 
+void PacketTracer::TraceMany(const float* dx, const float* dy, int n, float* radiance,
+                             uint8_t* material) const {
+  int i = 0;
+  if (simd_ == Simd::kAvx512) {
+    constexpr int kWide = packet_avx512::kLanes;
+    for (; i + kWide <= n; i += kWide)
+      packet_avx512::Trace(*k_, dx + i, dy + i, radiance + i, material + i);
+  }
+  for (; i + kLanes <= n; i += kLanes) Trace(dx + i, dy + i, radiance + i, material + i);
+  if (i < n) {
+    // The tail: padded with copies of the last ray.
+    float px[kLanes], py[kLanes], rad[kLanes];
+    uint8_t mat[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      px[l] = dx[std::min(i + l, n - 1)];
+      py[l] = dy[std::min(i + l, n - 1)];
+    }
+    Trace(px, py, rad, mat);
+    for (int l = 0; i + l < n; ++l) {
+      radiance[i + l] = rad[l];
+      material[i + l] = mat[l];
+    }
+  }
+}
+
 unsigned PacketTracer::MissesEyeRegion(const float* dx, const float* dy) const {
-  if (avx2_) return packet_avx2::MissesEyeRegion(*k_, dx, dy);
+  if (simd_ != Simd::kSse) return packet_avx2::MissesEyeRegion(*k_, dx, dy);
   const unsigned low = packet_sse::MissesEyeRegion(*k_, dx, dy);
   const unsigned high = packet_sse::MissesEyeRegion(*k_, dx + 4, dy + 4);
   return low | high << 4;
@@ -134,7 +190,7 @@ unsigned PacketTracer::MissesEyeRegion(const float* dx, const float* dy) const {
 void PacketTracer::FaceRadiance(const float* fraction, const FaceSpan& span,
                                 float* radiance) const {
   const float s[6] = {span.light0, span.light1, span.x0_mm, span.x1_mm, span.y0_mm, span.y1_mm};
-  if (avx2_) return packet_avx2::FaceRadiance(*k_, fraction, s, radiance);
+  if (simd_ != Simd::kSse) return packet_avx2::FaceRadiance(*k_, fraction, s, radiance);
   packet_sse::FaceRadiance(*k_, fraction, s, radiance);
   packet_sse::FaceRadiance(*k_, fraction + 4, s, radiance + 4);
 }
